@@ -5,8 +5,10 @@ Case: the seed 001 containership at 5 m/s, a synthetic 15-deg decay of 500 s sam
 (2001 samples) with hidden quadratic damping and 1 % noise. The diagnosis tests every roll-decay
 effect of the catalog that applies at speed (7 candidates; the catalog has no eighth for this
 kind). Timed: (1) in one process — model preparation, the iteration fit, the candidate fits and
-the ranking; (2) the ``study_diagnose`` job through the job system (SQLite broker, real Celery
-worker processes, one part per candidate) with one and with two workers.
+the ranking — from the base model, then from an iteration with two effects included, by the
+issue-10 move search (adds, removes, replacements, joint; the shared ``diagnose()``) beside a
+forward-only search (adds only); (2) the ``study_diagnose`` job through the job system (SQLite
+broker, real Celery worker processes, one part per move) with one and with two workers.
 
 Run: .venv/bin/python benchmarks/validation.py [--repeat N] [--skip-workers]
 Prints medians; nothing is asserted.
@@ -20,9 +22,10 @@ import time
 import warnings
 
 from hullab.physics.hull.library import containership
-from hullab.physics.validation.diagnosis import candidate_fit, rank
-from hullab.physics.validation.iteration import run_iteration
+from hullab.physics.validation.diagnosis import conclude, diagnose, safe_fit
+from hullab.physics.validation.fitting import fit
 from hullab.physics.validation.kinds import model_for
+from hullab.physics.validation.moves import first_moves
 from hullab.physics.validation.synth import synthesize
 
 HULL = containership()
@@ -31,13 +34,22 @@ SYNTH = {**CONDITIONS, "initial_roll_deg": 15.0, "duration_s": 500.0, "sample_dt
 HIDDEN = {"roll.quadratic_damping": {"b2": 0.3}}
 
 
-def in_process(measurement) -> tuple[float, dict]:
+INCLUDED = ("roll.cubic_damping", "roll.added_inertia")
+
+
+def in_process(measurement, effects=(), forward_only=False) -> tuple[float, dict]:
     t0 = time.perf_counter()
     model = model_for("roll_decay")
     prep = model.prepare(HULL, CONDITIONS, measurement)
-    current, _ = run_iteration(model, prep, ())
-    fits = {e.id: candidate_fit(model, prep, current, e.id) for e in model.candidates(prep)}
-    result = rank(model, prep, current, fits)
+    if not forward_only:
+        return _timed(t0, diagnose(model, prep, effects))
+    current = fit(model, prep, effects)
+    moves = [m for m in first_moves(model, prep, current.effects) if m.kind == "add"]
+    fits = {m.key: safe_fit(model, prep, current, m) for m in moves}
+    return _timed(t0, conclude(model, prep, current, moves, fits, refit=False))
+
+
+def _timed(t0: float, result: dict) -> tuple[float, dict]:
     return time.perf_counter() - t0, result
 
 
@@ -48,13 +60,14 @@ def main() -> None:
     args = ap.parse_args()
     warnings.simplefilter("ignore")
     m = synthesize(HULL, "roll_decay", SYNTH, HIDDEN, noise_relative=0.01, seed=1)
-    runs = [in_process(m) for _ in range(args.repeat)]
-    result = runs[0][1]
-    print(f"Roll-decay diagnosis: {m.x.size} samples, {len(result['candidates'])} candidates, "
-          f"{args.repeat} repetitions")
-    print(f"verdict {result['verdict']}, first {result['candidates'][0]['effect']}")
-    print(f"{'path':40s} {'median s':>9s}")
-    print(f"{'in one process':40s} {statistics.median(r[0] for r in runs):9.2f}")
+    print(f"Roll-decay diagnosis: {m.x.size} samples, {args.repeat} repetitions")
+    print(f"{'path':58s} {'moves':>5s} {'median s':>9s}")
+    for effects in ((), INCLUDED):
+        for forward in (True, False):
+            runs = [in_process(m, effects, forward) for _ in range(args.repeat)]
+            label = (f"{'forward-only' if forward else 'move search'}, in one process, from "
+                     f"{'+'.join(e.split('.')[1] for e in effects) or 'the base model'}")
+            print(f"{label:58s} {len(runs[0][1]['moves']):5d} {statistics.median(r[0] for r in runs):9.2f}")
     if args.skip_workers:
         return
     from fanout import time_fanout_job
@@ -62,8 +75,8 @@ def main() -> None:
     params = {"kind": "roll_decay", "conditions": CONDITIONS, "measurement": m.to_columns(), "effects": []}
     for workers in (1, 2):
         out = time_fanout_job("study_diagnose", dict(params), workers, hull=HULL)
-        label = f"study_diagnose job, {workers} worker(s), {out['parts']} parts"
-        print(f"{label:40s} {out['seconds']:9.2f}")
+        label = f"study_diagnose job from the base model, {workers} worker(s)"
+        print(f"{label:58s} {out['parts']:5d} {out['seconds']:9.2f}")
 
 
 if __name__ == "__main__":

@@ -176,7 +176,7 @@ def test_reader_accepts_comments_bom_crlf_and_any_column_order():
 
 @pytest.mark.parametrize("kind,text,line,column,needle", [
     ("gz", "heel_deg,gz_m\n0,0\n10,0.1\n20,0.2\n", 4, None, "at least 4"),
-    ("gz", "heel_deg,gz_m\n0,0\n10,0.1\n5,0.2\n30,0.3\n", 4, "heel_deg", "strictly increasing"),
+    ("gz", "heel_deg,gz_m\n0,0\n10,0.1\n5,0.2\n30,0.3\n", 4, "heel_deg", "non-decreasing"),
     ("resistance", "speed_mps,resistance_N\n1,10\n2,20\n-3,30\n4,40\n", 4, "speed_mps", ">= 0"),
     ("rao", "omega_radps,rao\n0,1\n0.5,1.2\n1,2\n1.5,0.5\n", 2, "omega_radps", "> 0"),
     ("rao", "omega_radps,rao\n0.2,1\n0.5,-1.2\n1,2\n1.5,0.5\n", 3, "rao", ">= 0"),

@@ -103,7 +103,9 @@ def test_round_trip_hidden_quadratic_damping(client, barge_id):
     assert [(d["iteration_index"], d["status"]) for d in study["diagnoses"]] == [(0, "succeeded")]
     assert study["diagnoses"][0]["result"]["verdict"] == "missing_effect"
 
-    r = client.post(f"/api/v1/studies/{study_id}/iterations", json={"add": ["roll.quadratic_damping"]})
+    # The recommendation is posted as it is.
+    assert result["recommendation"] == {"add": ["roll.quadratic_damping"], "remove": []}
+    r = client.post(f"/api/v1/studies/{study_id}/iterations", json=result["recommendation"])
     assert r.status_code == 202, r.text
     assert r.json()["index"] == 1 and r.json()["effects"] == ["roll.quadratic_damping"]
     it1_job = wait_for_job(client, r.json()["job_id"], 60)
@@ -115,6 +117,16 @@ def test_round_trip_hidden_quadratic_damping(client, barge_id):
     assert it1["metrics"]["rmse"] < 0.7 * it0["metrics"]["rmse"], (it0["metrics"]["rmse"], it1["metrics"]["rmse"])
     assert client.get(f"/api/v1/jobs/{it1['job_id']}/result.csv").text.startswith(
         "time_s,measured_roll_deg,model_roll_deg,residual_roll_deg")
+
+    # Diagnosing iteration 1 scores removals and replacements too, and knows the study's history.
+    r = client.post(f"/api/v1/studies/{study_id}/diagnose")
+    again = wait_for_job(client, r.json()["job_id"], 120)
+    assert again["status"] == "succeeded", again["error"]
+    assert again["params"]["history"] == [[]]
+    kinds = {m["move"] for m in again["result"]["moves"]}
+    assert {"add", "remove", "replace"} <= kinds
+    assert again["parts"]["total"] == again["result"]["parts"] == sum(m["move"] != "joint"
+                                                                       for m in again["result"]["moves"])
 
     listed = client.get("/api/v1/studies").json()["studies"]
     assert listed[0]["id"] == study_id and listed[0]["latest"]["index"] == 1

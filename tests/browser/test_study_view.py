@@ -113,11 +113,15 @@ def test_demo_study_diagnose_add_undo(page, base_url):
     assert diag["iteration_index"] == 0 and diag["status"] == "succeeded"
     job = api(base_url, f"/jobs/{diag['job_id']}")
     result = job["result"]
-    assert job["parts"] and job["parts"]["done"] == job["parts"]["total"] == len(result["candidates"])
+    assert job["parts"] and job["parts"]["done"] == job["parts"]["total"] == result["parts"]
     first = result["candidates"][0]["effect"]
     assert page.get_attribute("#st-candidates .st-cand >> nth=0", "data-effect") == first
     assert page.inner_text("#st-candidates .st-cand >> nth=0 >> .st-cand-id") == first
     assert page.get_attribute("#st-verdict", "data-verdict") == result["verdict"]
+    # The recommendation is one button carrying the job's recommended move.
+    if result["recommended_move"]:
+        assert page.get_attribute("#st-recommendation .st-move >> nth=0", "data-add") == \
+            " ".join(result["recommendation"]["add"])
     cards = page.locator("#st-candidates .st-cand")
     assert [cards.nth(i).get_attribute("data-effect") for i in range(cards.count())] == \
         [c["effect"] for c in result["candidates"]]

@@ -26,13 +26,13 @@ import pytest
 from hullab.physics.hull.library import box_barge, containership, wigley_demo
 from hullab.physics.stability.gz import RunningAttitude, gz_curve
 from hullab.physics.validation import conditions as cond_mod
-from hullab.physics.validation.diagnosis import candidate_fit, rank
 from hullab.physics.validation.iteration import run_iteration
 from hullab.physics.validation.kinds import gz as gz_kind
 from hullab.physics.validation.kinds import model_for
 from hullab.physics.validation.kinds.roll_decay import loading_from
 from hullab.physics.validation.synth import synthesize, to_csv
 from hullab.physics.waves import RegularWave
+from tests.physics.validation_helpers import diagnosed, follow
 
 HULLS = {"box": box_barge, "wigley": wigley_demo, "ship": containership}
 BOX = {"loading": {"draft_m": 1.5, "KG_m": 2.0}}
@@ -64,12 +64,7 @@ def _measure(name, cond, hidden, *, noise_relative=0.01, noise_std=None, seed=1)
 
 
 def _diagnose(hull, conditions, measurement, effects=()):
-    warnings.simplefilter("ignore")
-    model = model_for("gz")
-    prep = model.prepare(hull, conditions, measurement)
-    current, evaluation = run_iteration(model, prep, tuple(effects))
-    fits = {e.id: candidate_fit(model, prep, current, e.id) for e in model.candidates(prep) if e.id not in effects}
-    return model, prep, current, evaluation, rank(model, prep, current, fits)
+    return diagnosed("gz", hull, conditions, measurement, effects)
 
 
 def _rms(e):
@@ -224,13 +219,23 @@ def test_hidden_effect_is_ranked_first_and_error_halves(name, cond, hidden):
     """Every GZ effect on two hulls (or two magnitudes), 1 % noise: verdict missing_effect, the
     hidden effect first, and the model error (RMS against the noise-free truth) at most half
     of the base's once it is added. A KG shift is fitted within 10 %, the ship's running
-    attitude within 10 % (sinkage) and 0.2 deg (trim)."""
+    attitude within 10 % (sinkage) and 0.2 deg (trim). On one 13-point curve a KG shift, the
+    running attitude and the wave profile can be honest look-alikes: then the verdict is
+    missing_effect_not_separable, the hidden effect is the recommendation or one of its
+    alternatives, and following the recommendations ends with it in the model or offered as a
+    just-as-good replacement of what the preference (fewer parameters) chose."""
     m, truth = _measure(name, cond, hidden, noise_relative=0.01, seed=3)
     model, prep, current, _, d = _diagnose(_hull(name), cond, m)
     eid = next(iter(hidden))
-    assert d["verdict"] == "missing_effect", _scores(d)
-    best = d["candidates"][0]
-    assert best["effect"] == eid, _scores(d)
+    assert d["verdict"] in ("missing_effect", "missing_effect_not_separable"), _scores(d)
+    offered = [d["recommendation"]["add"], *(a["add"] for a in d["alternatives"])]
+    assert [eid] in offered, _scores(d)
+    if d["verdict"] == "missing_effect":
+        assert d["recommendation"]["add"] == [eid], _scores(d)
+    final, steps, _ = follow("gz", _hull(name), cond, m, prep=prep)
+    assert eid in final or (d["verdict"] == "missing_effect_not_separable"
+                            and [eid] in [a["add"] for a in steps[-1]["alternatives"]]), (final, _scores(d))
+    best = next(c for c in d["candidates"] if c["effect"] == eid)
     fit1, _ = run_iteration(model, prep, (eid,), start=current.values)
     assert _rms(fit1.prediction - truth.y) <= 0.5 * _rms(current.prediction - truth.y)
     if eid == "gz.kg_shift":

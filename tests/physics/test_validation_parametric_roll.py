@@ -33,11 +33,11 @@ from hullab.physics.constants import G
 from hullab.physics.hull.library import containership
 from hullab.physics.loading import Loading
 from hullab.physics.roll.ikeda import roll_geometry
-from hullab.physics.validation.diagnosis import candidate_fit, rank
 from hullab.physics.validation.iteration import run_iteration
 from hullab.physics.validation.kinds import model_for
 from hullab.physics.validation.kinds.parametric_roll import _EnvelopeOperator, _rice_mean
 from hullab.physics.validation.synth import synthesize
+from tests.physics.validation_helpers import diagnosed
 
 PE = "roll.parametric_excitation"
 LAMBDA = 275.0
@@ -76,12 +76,7 @@ def _scantling(hull, **over) -> dict:
 
 
 def _diagnose(hull, conditions, measurement, effects=()):
-    warnings.simplefilter("ignore")
-    model = model_for("parametric_roll")
-    prep = model.prepare(hull, conditions, measurement)
-    current, evaluation = run_iteration(model, prep, tuple(effects))
-    fits = {e.id: candidate_fit(model, prep, current, e.id) for e in model.candidates(prep) if e.id not in effects}
-    return model, prep, current, evaluation, rank(model, prep, current, fits)
+    return diagnosed("parametric_roll", hull, conditions, measurement, effects)
 
 
 def _envelope_error(prep, prediction, truth) -> float:
@@ -128,21 +123,20 @@ def test_hidden_effect_is_ranked_first_and_error_halves(hull, hidden, magnitude,
     assert _envelope_error(prep, fit1.prediction, truth) <= 0.5 * _envelope_error(prep, current.prediction, truth)
 
 
-def test_added_inertia_cannot_be_told_from_the_gm_variation(hull):
-    """Physics limit of a phase-free comparison: the added inertia moves the roll frequency,
-    which the envelope does not see; it acts only through the tuning w_e/w_phi, i.e. through the
-    growth rate, as the GM variation and the linear damping do. Hidden a44 = 0.15 with gm_scale
-    0.6, the speed tuned to the wet roll frequency (the dry model is detuned): the refitted
-    gm_scale and b1 absorb most of it, the a44 candidate is rejected as not identifiable
-    (|r| > 0.98 with gm_scale or b1), and no other effect is claimed in its place. A calm-water
-    decay (its period) or records at two encounter frequencies would separate them."""
+def test_added_inertia_is_found_beside_the_gm_variation(hull):
+    """The added inertia moves the roll frequency, which a phase-free envelope does not see; it
+    acts only through the tuning w_e/w_phi, i.e. through the growth rate, as the GM variation
+    and the linear damping do, so its parameter is strongly correlated with theirs. Hidden
+    a44 = 0.15 with gm_scale 0.6, the speed tuned to the wet roll frequency: with the GM
+    variation in the model, the evidence on the effective sample size still recommends the
+    added inertia, fitted within 15 % of 0.15 (correlation is reported, not a reason to refuse
+    an effect the data support)."""
     cond = _design(hull, speed_mps=_tuned_speed(hull, DESIGN_LOADING, 180.0, a44=0.15))
     hidden = {PE: {"gm_scale": 0.6}, "roll.added_inertia": {"a44": 0.15}}
     m = synthesize(hull, "parametric_roll", cond, hidden, noise_relative=0.01, seed=3)
     *_, d = _diagnose(hull, cond, m, (PE,))
-    row = next(c for c in d["candidates"] if c["effect"] == "roll.added_inertia")
-    assert row["rejected"] and "identifiable" in row["rejected"], row["rejected"]
-    assert d["verdict"] == "no_significant_missing_effect", _summary(d)
+    assert d["recommendation"] == {"add": ["roll.added_inertia"], "remove": []}, _summary(d)
+    assert d["recommended_move"]["fitted"]["a44"] == pytest.approx(0.15, rel=0.15)
 
 
 @pytest.mark.parametrize("which,b2", [("design", 0.3), ("scantling", 1.0)])

@@ -32,11 +32,11 @@ from hullab.physics.loading import Loading
 from hullab.physics.seakeeping.roll import roll_rao
 from hullab.physics.seakeeping.strip_theory import heave_pitch_raos
 from hullab.physics.validation.catalog import get_effect
-from hullab.physics.validation.diagnosis import candidate_fit, rank
 from hullab.physics.validation.iteration import run_iteration
 from hullab.physics.validation.kinds import model_for
 from hullab.physics.validation.model import Measurement
 from hullab.physics.validation.synth import synthesize
+from tests.physics.validation_helpers import diagnosed, follow
 
 SHIP_LOADING = {"draft_m": 10.3, "KG_m": 13.678, "LCG_m": 130.287, "kxx_m": 11.4, "kyy_m": 68.0}
 WIGLEY_LOADING = {"draft_m": 0.25, "KG_m": 0.15, "kxx_m": 0.14, "kyy_m": 1.0, "water": "fresh"}
@@ -65,12 +65,7 @@ def _data(hull, cond, hidden, noise, seed):
 
 
 def _diagnose(hull, conditions, measurement, effects=(), prep=None):
-    warnings.simplefilter("ignore")
-    model = model_for("rao")
-    prep = prep or model.prepare(HULLS[hull][0](), conditions, measurement)
-    current, evaluation = run_iteration(model, prep, tuple(effects))
-    fits = {e.id: candidate_fit(model, prep, current, e.id) for e in model.candidates(prep) if e.id not in effects}
-    return model, prep, current, evaluation, rank(model, prep, current, fits)
+    return diagnosed("rao", HULLS[hull][0](), conditions, measurement, effects, prep)
 
 
 def _rms(e):
@@ -115,18 +110,15 @@ def test_two_hidden_effects_are_found_in_two_iterations(hull, fn, heading, hidde
     """Two effects hidden in one roll RAO - viscous damping with the forward-speed terms at Fn 0.2
     in bow-quartering seas (120 deg; the encounter frequency moves the peak, which viscous damping
     alone cannot do, so forward speed comes first), added inertia with viscous damping at zero
-    speed, added inertia with forward speed: each diagnosis finds one, the second the other; the
+    speed, added inertia with forward speed: following the recommendations (one at a time, or both
+    at once when the joint move wins) ends in exactly the hidden model; the
     final RMSE is the noise level (within 25 %), the fitted parameters within 5 % of the hidden
     ones and the model within a quarter of the noise from the noise-free truth."""
     cond = _conditions(hull, "roll", fn, heading)
     m, truth = _data(hull, cond, hidden, noise, 5)
-    found, effects, prep = [], (), None
-    for _ in range(2):
-        model, prep, current, ev, d = _diagnose(hull, cond, m, effects, prep)
-        assert d["verdict"] == "missing_effect", d["summary"]
-        found.append(d["candidates"][0]["effect"])
-        effects += (found[-1],)
-    assert set(found) == set(hidden)
+    effects, steps, prep = follow("rao", HULLS[hull][0](), cond, m)
+    assert set(effects) == set(hidden), [s["summary"] for s in steps]
+    model = model_for("rao")
     fit2, ev_final = run_iteration(model, prep, effects)
     sigma = noise * float(np.max(np.abs(truth)))
     assert ev_final["metrics"]["rmse"] == pytest.approx(sigma, rel=0.25)

@@ -34,12 +34,12 @@ from hullab.physics.resistance.spray import whisker_spray
 from hullab.physics.resistance.sweep import resistance_curve
 from hullab.physics.validation.catalog import effects_for
 from hullab.physics.validation.conditions import validate_conditions
-from hullab.physics.validation.diagnosis import candidate_fit, rank
 from hullab.physics.validation.iteration import run_iteration
 from hullab.physics.validation.kinds import model_for
 from hullab.physics.validation.kinds.resistance import base_options, craft_from_conditions
 from hullab.physics.validation.model import Measurement
 from hullab.physics.validation.synth import synthesize
+from tests.physics.validation_helpers import diagnosed, follow
 
 #: A 12 m, 9 t hard-chine planing craft (full scale, sea water): chine beam 3.4 m, deadrise 18 deg.
 FULL = v_planing(length_m=12.0, chine_beam_m=3.4, deadrise_deg=18.0, depth_m=1.8, n_stations=21, name="12 m craft")
@@ -51,12 +51,7 @@ WIDE = {"froude_volume_range": [1.0, 4.5], "n_speeds": 24}  # pre-planing and pl
 
 
 def _diagnose(hull, conditions, measurement, effects=()):
-    warnings.simplefilter("ignore")
-    model = model_for("resistance")
-    prep = model.prepare(hull, conditions, measurement)
-    current, evaluation = run_iteration(model, prep, tuple(effects))
-    fits = {e.id: candidate_fit(model, prep, current, e.id) for e in model.candidates(prep) if e.id not in effects}
-    return model, prep, current, evaluation, rank(model, prep, current, fits)
+    return diagnosed("resistance", hull, conditions, measurement, effects)
 
 
 def _rms(e):
@@ -145,22 +140,23 @@ LOOKALIKES = [
 def test_lookalike_drag_is_ranked_first_or_reported_tied(case, hidden, param, value):
     """Hidden air drag, appendage drag or roughness allowance on the full-scale craft and on
     V-hull Model II (model scale, where the whisker spray also grows like V^2): verdict
-    missing_effect; the hidden effect is significant, fitted within 10 %, and ranks first or
-    is listed as indistinguishable from the first with a separating measurement named; adding
-    it (or the first-ranked look-alike) at least halves the error."""
+    missing_effect, or missing_effect_not_separable when look-alikes tie; the hidden effect is
+    significant, fitted within 10 %, and is the recommendation or is listed as indistinguishable
+    from it with a separating measurement named; adding it (or the first-ranked look-alike) at
+    least halves the error."""
     hull, cond = (FULL, FULL_COND) if case == "full" else (v_hull("II"), MODEL_COND)
     magnitudes = {param: value}
     m = synthesize(hull, "resistance", cond, {hidden: magnitudes}, noise_relative=0.01, seed=4)
     model, prep, current, _, d = _diagnose(hull, cond, m)
-    assert d["verdict"] == "missing_effect"
+    assert d["verdict"] == ("missing_effect_not_separable" if d["indistinguishable"] else "missing_effect")
     row = next(c for c in d["candidates"] if c["effect"] == hidden)
     assert row["significant"]
     assert row["fitted"][param] == pytest.approx(value, rel=0.10)
-    best = d["candidates"][0]["effect"]
+    best = d["recommendation"]["add"][0]
     if best != hidden:
         tie = next(t for t in d["indistinguishable"] if set(t["effects"]) == {best, hidden})
         assert "wider range of the regime variable" not in tie["separate_by"]  # a specific measurement
-        assert "cannot be told apart" in d["summary"]
+        assert "cannot choose" in d["summary"]
         assert _halves(hull, cond, {hidden: magnitudes}, model, prep, current, best)
     assert _halves(hull, cond, {hidden: magnitudes}, model, prep, current, hidden)
 
@@ -192,20 +188,18 @@ def test_parasitic_drags_are_lookalikes():
 
 def test_two_hidden_effects_are_found_in_two_iterations():
     """Pre-planing regime and whisker spray hidden together on the full-scale craft (Fn_vol
-    1-4.5): the first diagnosis finds one, the second (after adding it) the other, and the final
-    RMSE is at the noise level (within 25 % of the noise standard deviation)."""
+    1-4.5): while both are missing, neither alone is significant on the effective sample size
+    (the other's signature keeps the residual correlated), so the search adds them jointly;
+    following the recommendations ends in exactly the hidden model, with the final RMSE at the
+    noise level (within 25 % of the noise standard deviation)."""
     cond = dict(FULL_COND, **WIDE)
     hidden = {"resistance.preplaning": {}, "resistance.whisker_spray": {"spray_scale": 1.0}}
     noise = 60.0  # N, about 0.4 % of the top-speed resistance
     m = synthesize(FULL, "resistance", cond, hidden, noise_std=noise, seed=5)
-    found, effects = [], ()
-    for _ in range(2):
-        model, prep, current, ev, d = _diagnose(FULL, cond, m, effects)
-        assert d["verdict"] == "missing_effect"
-        found.append(d["candidates"][0]["effect"])
-        effects = effects + (found[-1],)
-    assert set(found) == set(hidden)
-    _, ev_final = run_iteration(model, prep, effects)
+    effects, steps, prep = follow("resistance", FULL, cond, m)
+    assert set(effects) == set(hidden)
+    assert steps[-1]["verdict"] == "no_significant_missing_effect"
+    _, ev_final = run_iteration(model_for("resistance"), prep, effects)
     assert ev_final["metrics"]["rmse"] == pytest.approx(noise, rel=0.25)
 
 
@@ -286,3 +280,22 @@ def test_conditions_direct_inputs_and_errors():
                              ({"froude_volume_range": [3.0]}, "froude_volume_range")):
         with pytest.raises(ValueError, match=f"conditions.{field}"):
             synthesize(FULL, "resistance", {**FULL_COND, **bad_synth}, {})
+
+
+def test_repeat_runs_at_the_same_speed_are_used_as_they_are():
+    """Tank data as it comes: every other speed run twice (repeat runs share a speed, each with
+    its own 1 % noise). The CSV is accepted (speed non-decreasing), every row is a sample of
+    the fit (n = rows), and hidden air drag is still found first or tied with its look-alikes."""
+    from hullab.physics.validation.measurements import parse_measurement_csv
+
+    m = synthesize(FULL, "resistance", FULL_COND, {"resistance.air_drag": {"cda_m2": 5.0}}, noise_relative=0.0)
+    idx = np.sort(np.concatenate([np.arange(m.x.size), np.arange(0, m.x.size, 2)]))
+    rng = np.random.default_rng(2)
+    y = m.y[idx] + rng.normal(0.0, 0.01 * np.max(m.y), idx.size)
+    text = "speed_mps,resistance_N\n" + "".join(f"{a:.9g},{b:.9g}\n" for a, b in zip(m.x[idx], y))
+    measured = parse_measurement_csv("resistance", text)
+    assert measured.x.size == idx.size and (np.diff(measured.x) == 0).sum() == (m.x.size + 1) // 2
+    *_, current, _, d = _diagnose(FULL, FULL_COND, measured)
+    assert current.n == idx.size
+    offered = [d["recommendation"]["add"], *(a["add"] for a in d["alternatives"])]
+    assert ["resistance.air_drag"] in offered, d["summary"]

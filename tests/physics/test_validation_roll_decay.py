@@ -16,24 +16,19 @@ import numpy as np
 import pytest
 
 from hullab.physics.hull.library import containership, wigley_demo
-from hullab.physics.validation.diagnosis import candidate_fit, rank
 from hullab.physics.validation.iteration import run_iteration
 from hullab.physics.validation.kinds import model_for
 from hullab.physics.validation.metrics import basic_metrics
 from hullab.physics.validation.synth import synthesize
+from hullab.physics.hull.library import box_barge
+from tests.physics.validation_helpers import diagnosed, follow
 
 SHIP = {"loading": {"draft_m": 10.3, "KG_m": 13.678, "LCG_m": 130.287, "kxx_m": 11.4}, "speed_mps": 5.0,
         "initial_roll_deg": 15.0, "duration_s": 300.0}
 
 
 def _diagnose(hull, conditions, measurement, effects=()):
-    warnings.simplefilter("ignore")
-    model = model_for("roll_decay")
-    prep = model.prepare(hull, conditions, measurement)
-    current, evaluation = run_iteration(model, prep, tuple(effects))
-    fits = {e.id: candidate_fit(model, prep, current, e.id) for e in model.candidates(prep)
-            if e.id not in effects}
-    return model, prep, current, evaluation, rank(model, prep, current, fits)
+    return diagnosed("roll_decay", hull, conditions, measurement, effects)
 
 
 @pytest.mark.parametrize("hidden,param,value", [
@@ -109,3 +104,19 @@ def test_metrics_closed_forms():
     m = basic_metrics(y, y + 0.1)
     assert m["rmse"] == pytest.approx(0.1) and m["bias"] == pytest.approx(0.1) and m["max_error"] == pytest.approx(0.1)
     assert m["r2"] == pytest.approx(1 - 11 * 0.01 / np.sum((y - y.mean()) ** 2))
+
+
+def test_box_barge_search_revisits_the_damping_law():
+    """Issue 10's case: a box barge decaying from 20 deg whose truth has added inertia
+    (a44 0.2), quadratic damping (b2 0.4) and the hull's own GZ restoring, 1 % noise. A forward
+    search kept cubic damping chosen while the restoring was linear; following the
+    recommendations of the move search must end in exactly the true model, with nothing
+    significant left."""
+    hull = box_barge()
+    cond = {"loading": {"draft_m": 1.5, "KG_m": 2.0, "kxx_m": 2.1}, "speed_mps": 0.0}
+    hidden = {"roll.added_inertia": {"a44": 0.2}, "roll.quadratic_damping": {"b2": 0.4},
+              "roll.nonlinear_restoring": {}}
+    m = synthesize(hull, "roll_decay", {**cond, "initial_roll_deg": 20.0}, hidden, noise_relative=0.01, seed=1)
+    effects, steps, _ = follow("roll_decay", hull, cond, m)
+    assert set(effects) == set(hidden), [d["summary"] for d in steps]
+    assert steps[-1]["verdict"] == "no_significant_missing_effect"

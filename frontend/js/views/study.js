@@ -450,7 +450,8 @@ export async function render(root, params, ctx) {
     }
     if (!state.polling.has(d.job_id)) diagProgress.hide();
     const canAdd = sel && lt && sel.index === lt.index;
-    const out = renderDiagnosisResult(d, sel, canAdd, (eid) => addOrRemove({ add: [eid] }, diagError), lt);
+    const out = renderDiagnosisResult(d, sel, canAdd, (eid) => addOrRemove({ add: [eid] }, diagError), lt,
+      (body) => addOrRemove(body, diagError));
     diagBody.append(...out.nodes);
     state.plots.diagnosis = out.plots;
   }
@@ -751,15 +752,65 @@ function renderIteration(it, study) {
 
 // ---------- the diagnosis ----------
 
-function renderDiagnosisResult(d, sel, canAdd, onAdd, latest) {
+const VERDICTS = {
+  missing_effect: "Missing effect found",
+  missing_effect_not_separable: "Missing effect, candidates not separable",
+  no_significant_missing_effect: "No significant missing effect",
+};
+
+function moveText(m) {
+  const ids = (xs) => arr(xs).map(shortId).join(" + ");
+  if (m.move === "replace") return `Replace ${ids(m.remove)} by ${ids(m.add)}`;
+  if (m.move === "remove") return `Remove ${ids(m.remove)}`;
+  return `Add ${ids(m.add)}`;
+}
+
+// The recommended move as one button, the near-equivalent alternatives beside it.
+function recommendationBlock(r, canAdd, onMove) {
+  const rec = r.recommended_move;
+  const alts = arr(r.alternatives);
+  if (!rec && !alts.length) return null;
+  const button = (m, primary) => {
+    const b = h("button", { type: "button", class: `btn small ${primary ? "primary" : ""} st-move`, "data-add": arr(m.add).join(" "),
+      "data-remove": arr(m.remove).join(" "), disabled: !canAdd,
+      title: canAdd ? "A new iteration with this change (POST /studies/{id}/iterations)" : "Changes apply to the latest iteration" },
+    moveText(m));
+    b.addEventListener("click", () => onMove({ add: arr(m.add), remove: arr(m.remove) }));
+    return b;
+  };
+  const line = (m, primary) => h("div", { class: "st-move-line" }, button(m, primary),
+    isNum(m.delta_bic) ? h("span", { class: "muted" }, ` ΔBIC ${fmt(m.delta_bic, { sig: 3 })}`) : null,
+    m.doubtful ? h("span", { class: "badge warn", title: m.doubtful }, "physically doubtful") : null,
+    m.doubtful ? h("div", { class: "hint" }, m.doubtful) : null);
+  return h("div", { class: "notice st-recommendation", id: "st-recommendation" },
+    rec ? [h("strong", {}, "Recommended: "), line(rec, true)] : null,
+    alts.length ? [h("div", { class: "hint" }, rec ? "Just as good by this data — choose by physics:" : "Equally good forms — choose by physics:"),
+      ...alts.map((m) => line(m, false))] : null);
+}
+
+function movesTable(r) {
+  const rows = arr(r.moves).filter((m) => m.move !== "add");
+  if (!rows.length) return null;
+  return h("details", { class: "st-moves" }, h("summary", {}, `Other moves tested (${rows.length}): remove, replace, joint`),
+    h("table", { class: "table", id: "st-moves" },
+      h("thead", {}, h("tr", {}, h("th", {}, "move"), h("th", {}, "ΔBIC"), h("th", {}, "RMSE after"), h("th", {}, "status"))),
+      h("tbody", {}, rows.map((m) => h("tr", { title: m.explanation || "" },
+        h("td", {}, moveText(m)), h("td", {}, fmt(m.delta_bic, { sig: 3 })), h("td", {}, fmt(m.rmse_after)),
+        h("td", {}, m.rejected ? "rejected" : m.significant ? "significant" : "not significant"))))));
+}
+
+function renderDiagnosisResult(d, sel, canAdd, onAdd, latest, onMove) {
   const r = d.result || {};
   const nodes = [];
   const plots = [];
-  const missing = r.verdict === "missing_effect";
+  const missing = String(r.verdict || "").startsWith("missing_effect");
   const yUnit = unitText(sel && sel.y_unit);
   nodes.push(h("div", { class: `verdict ${missing ? "warn" : "pass"} st-verdict`, id: "st-verdict", "data-verdict": r.verdict || "" },
-    h("strong", {}, missing ? "Missing effect found" : r.verdict === "no_significant_missing_effect" ? "No significant missing effect" : String(r.verdict || "?")),
+    h("strong", {}, VERDICTS[r.verdict] || String(r.verdict || "?")),
     h("span", { class: "st-verdict-summary" }, r.summary || "")));
+  const recBlock = recommendationBlock(r, canAdd, onMove);
+  if (recBlock) nodes.push(recBlock);
+  if (r.evidence && r.evidence.meaning) nodes.push(h("div", { class: "hint st-evidence" }, r.evidence.meaning, "."));
   const th = r.thresholds || {};
   nodes.push(h("div", { class: "hint st-diag-meta" },
     `Iteration ${d.iteration_index}${arr(r.iteration_effects).length ? ` (${r.iteration_effects.join(", ")})` : " (base model)"} · ${r.candidates_tested ?? arr(r.candidates).length} candidates tested${r.parts ? ` as ${r.parts} worker parts` : ""}`,
@@ -780,6 +831,8 @@ function renderDiagnosisResult(d, sel, canAdd, onAdd, latest) {
     if (out.plot) plots.push(out.plot);
   });
   nodes.push(list);
+  const moves = movesTable(r);
+  if (moves) nodes.push(moves);
   return { nodes, plots };
 }
 

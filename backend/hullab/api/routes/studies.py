@@ -311,13 +311,16 @@ def _latest_succeeded(session, study: Study, action: str):
 
 @router.post("/studies/{study_id}/diagnose", status_code=202)
 def diagnose_study(study_id: StudyId, request: Request, session: SessionDep) -> dict:
-    """Diagnose the latest iteration: every applicable effect not yet in it is fitted (one Celery
-    part each) and ranked. 202 with the ``job_id``; its result holds ``verdict`` and
-    ``candidates`` [{``effect``, ``score``, ``fitted``, ``explanation``...}], best first.
-    409 while the latest iteration has not succeeded."""
+    """Diagnose the latest iteration: every move from it (add each applicable effect, remove or
+    replace an included one; one Celery part each) is fitted and scored. 202 with the ``job_id``;
+    its result holds ``verdict``, ``recommendation`` {``add``, ``remove``} (the body of the next
+    ``POST .../iterations``), ``alternatives``, ``moves`` and ``candidates`` [{``effect``,
+    ``score``, ``fitted``, ``explanation``...}], best first. 409 while the latest iteration has
+    not succeeded."""
     study = _get_study(session, study_id)
     latest, result = _latest_succeeded(session, study, "diagnose")
     params = _study_params(study, latest.effects, result.get("parameters"), latest.index)
+    params["history"] = [list(r.effects) for r in store.iterations(session, study.id) if r.index < latest.index]
     submission = _submit(session, "study_diagnose", params, request.app.state.enqueue)
     known = session.scalars(select(StudyDiagnosis).where(
         StudyDiagnosis.study_id == study.id, StudyDiagnosis.iteration_index == latest.index,

@@ -5,14 +5,17 @@ measurement and evaluates it (:func:`hullab.physics.validation.iteration.run_ite
 result *is* the iteration: ``index``, ``effects``, ``parameters``, ``parameter_rows``,
 ``metrics``, ``regimes``, ``curves`` (thinned to 2000 points), units and warnings.
 
-``study_diagnose`` fits the iteration, then every applicable candidate effect not yet in it,
-and ranks them (:func:`hullab.physics.validation.diagnosis.rank`). It fans out: ``split`` fits
-the iteration once and returns one part per candidate (effect id + the iteration's fitted
-values); ``run_part`` refits with that candidate added and returns a compact JSON summary of
-the :class:`~hullab.physics.validation.fitting.FitResult`; ``combine`` rebuilds lightweight
-FitResults from the summaries and ranks. ``run`` does the same in one process. Result:
-``verdict``, ``summary``, ``candidates`` (best first: ``effect``, ``score``, ``fitted``,
-``explanation``, ``signature``, ...), ``indistinguishable``, ``thresholds``.
+``study_diagnose`` fits the iteration, then every move from it (add a candidate, remove an included
+effect, replace one by a look-alike; :mod:`hullab.physics.validation.moves`) and concludes
+(:func:`hullab.physics.validation.diagnosis.diagnose`). It fans out: ``split`` fits the iteration
+once and returns one part per move (the move + the iteration's fitted values); ``run_part`` refits
+the move's configuration and returns a compact JSON summary of the
+:class:`~hullab.physics.validation.fitting.FitResult`; ``combine`` rebuilds lightweight FitResults
+from the summaries, fits the joint move if there is one, and concludes. ``run`` does the same in
+one process. Result: ``verdict``, ``summary``, ``recommendation`` {``add``, ``remove``} (post it as
+it is to ``POST /api/v1/studies/{id}/iterations``), ``alternatives``, ``moves``, ``candidates``
+(the additions, best first: ``effect``, ``score``, ``fitted``, ``explanation``, ``signature``, ...),
+``indistinguishable``, ``evidence``, ``thresholds``.
 
 ``synth`` makes a synthetic measurement with hidden effects
 (:func:`hullab.physics.validation.synth.synthesize`); its CSV download is the measurement CSV.
@@ -103,7 +106,9 @@ class IterationParams(StudyJobParams):
 
 
 class DiagnoseParams(StudyJobParams):
-    pass
+    history: list[list[str]] = Field(default_factory=list, max_length=10_000,
+                                     description="the effects of the study's earlier iterations, oldest first: a "
+                                                 "move back to one of them is never recommended")
 
 
 class SynthParams(BaseModel):
@@ -276,70 +281,60 @@ def _current_fit(model, prep, p: DiagnoseParams) -> FitResult:
     return fitres
 
 
-def _candidate_ids(model, prep, effects: list[str]) -> list[str]:
-    return [e.id for e in model.candidates(prep) if e.id not in effects]
-
-
-def _fit_candidate(model, prep, current: FitResult, effect_id: str) -> FitResult | str:
-    from hullab.jobs.service import describe_failure
-    from hullab.physics.validation.diagnosis import candidate_fit
-
-    try:
-        with np.errstate(all="ignore"):
-            return candidate_fit(model, prep, current, effect_id)
-    except Exception as exc:  # one failing candidate must not sink the diagnosis: rank reports it
-        log.warning("candidate fit %s failed", effect_id, exc_info=True)
-        return describe_failure(exc)
-
-
-def _diagnosis(model, prep, p: DiagnoseParams, current: FitResult, fits: dict, parts: int | None) -> dict:
-    from hullab.physics.validation.diagnosis import rank
-
-    result = rank(model, prep, current, fits)
-    result.update({
-        "kind": p.kind, "index": p.index, "iteration_effects": list(p.effects),
-        "current": {"rmse": current.rmse, "bic": current.bic, "values": current.values},
-        "candidates_tested": len(fits), "parts": parts,
-    })
+def _diagnosis(p: DiagnoseParams, result: dict, parts: int | None) -> dict:
+    result.update({"kind": p.kind, "index": p.index, "iteration_effects": list(p.effects),
+                   "candidates_tested": len(result["candidates"]), "moves_tested": len(result["moves"]),
+                   "parts": parts})
     return result
 
 
 def run_study_diagnose(p: DiagnoseParams, ctx: JobContext) -> dict:
-    """In-process: the iteration's fit, each candidate in turn, then the ranking."""
+    """In-process: the iteration's fit, every move in turn, then the conclusion."""
+    from hullab.physics.validation.diagnosis import diagnose
+
     ctx.progress(0.0, "preparing the model")
     model, prep = _prepared(ctx.hull(p.hull_id), p)
-    current = _current_fit(model, prep, p)
-    ids = _candidate_ids(model, prep, p.effects)
-    fits = {}
-    for i, eid in enumerate(ids):
-        ctx.progress((i + 1) / (len(ids) + 1), f"fitting candidate {eid}")
-        fits[eid] = _fit_candidate(model, prep, current, eid)
-    return _diagnosis(model, prep, p, current, fits, None)
+    result = diagnose(model, prep, tuple(p.effects), start=p.start, history=p.history,
+                      progress=lambda f, msg: ctx.progress(0.05 + 0.9 * f, msg))
+    return _diagnosis(p, result, None)
 
 
 def split_study_diagnose(p: DiagnoseParams, ctx: JobContext) -> list[dict]:
+    from hullab.physics.validation.moves import first_moves
+
     model, prep = _prepared(ctx.hull(p.hull_id), p)
     current = _current_fit(model, prep, p)
-    return [{"effect": eid, "current": current.values} for eid in _candidate_ids(model, prep, p.effects)]
+    return [{"move": m.to_dict(), "current": current.values} for m in first_moves(model, prep, current.effects)]
 
 
 def run_study_diagnose_part(p: DiagnoseParams, payload: dict, ctx: JobContext) -> dict:
+    from hullab.physics.validation.diagnosis import safe_fit
+    from hullab.physics.validation.moves import Move
+
     model, prep = _prepared(ctx.hull(p.hull_id), p)
     current = fit_at(model, prep, tuple(p.effects), payload["current"])
-    fitted = _fit_candidate(model, prep, current, payload["effect"])
-    out = {"effect": payload["effect"], "current": payload["current"]}
+    fitted = safe_fit(model, prep, current, Move.from_dict(payload["move"]))
+    out = {"move": payload["move"], "current": payload["current"]}
     if isinstance(fitted, str):
         return {**out, "error": fitted}
     return {**out, "fit": fit_summary(fitted)}
 
 
 def combine_study_diagnose(p: DiagnoseParams, results: list[dict], ctx: JobContext) -> dict:
+    """The moves' fits from the parts; the joint move (if any) is fitted here, then concluded."""
+    from hullab.physics.validation.diagnosis import conclude
+    from hullab.physics.validation.moves import Move
+
     model, prep = _prepared(ctx.hull(p.hull_id), p)
     if not results:  # the service runs ``run`` for fewer than two parts; never crash on none
-        return _diagnosis(model, prep, p, _current_fit(model, prep, p), {}, 0)
+        return run_study_diagnose(p, ctx)
     current = fit_at(model, prep, tuple(p.effects), results[0]["current"])
-    fits = {r["effect"]: r["error"] if "error" in r else fit_from_summary(model, prep, r["fit"]) for r in results}
-    return _diagnosis(model, prep, p, current, fits, len(results))
+    moves = [Move.from_dict(r["move"]) for r in results]
+    fits = {m.key: r["error"] if "error" in r else fit_from_summary(model, prep, r["fit"])
+            for m, r in zip(moves, results)}
+    with np.errstate(all="ignore"):
+        result = conclude(model, prep, current, moves, fits, p.history)
+    return _diagnosis(p, result, len(results))
 
 
 CANDIDATE_COLUMNS = ("rank", "effect", "title", "score", "delta_bic", "explained_share", "rmse_before",

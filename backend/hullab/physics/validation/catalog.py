@@ -40,6 +40,9 @@ class Effect:
     parameters: tuple[Parameter, ...] = ()
     #: What measurement would tell this effect apart from look-alikes (by effect id).
     separated_by: dict[str, str] = field(default_factory=dict)
+    #: Effects of one family are alternative forms of one physics (damping laws, V^2-like drags):
+    #: the model search tries replacing one by another (:mod:`.moves`).
+    family: str = ""
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -62,6 +65,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         (P("b2", "1/rad", 0.0, 5.0, 0.05, "B2/(I44) quadratic damping over the dry roll inertia"),),
         {"roll.cubic_damping": "decays from two or more initial heels (e.g. 5 and 20 deg): p|p| and p^3 scale "
                                "differently with amplitude"},
+        family="roll.damping_law",
     ),
     Effect(
         "roll.cubic_damping", "Cubic roll damping",
@@ -70,6 +74,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "Dalzell (1978); Himeno (1981) eq. 2.6", _ROLL,
         (P("b3", "s/rad^2", 0.0, 50.0, 0.1, "B3/(I44) cubic damping over the dry roll inertia"),),
         {"roll.quadratic_damping": "decays from two or more initial heels (e.g. 5 and 20 deg)"},
+        family="roll.damping_law",
     ),
     Effect(
         "roll.nonlinear_restoring", "Nonlinear restoring: the hull's GZ curve instead of GM phi",
@@ -79,6 +84,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "seed 001 Figs. 8-10 (GZ); Bulian (2004) on nonlinear restoring in roll decay", _ROLL, (),
         {"roll.added_inertia": "a decay from a small initial heel (< 3 deg): there GZ = GM phi and only the "
                                "inertia sets the period"},
+        family="roll.period",
     ),
     Effect(
         "roll.added_inertia", "Added roll inertia A44",
@@ -88,6 +94,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "Himeno (1981); strip theory (hullab.physics.seakeeping.sections)", _ROLL,
         (P("a44", "-", 0.0, 2.0, 0.1, "A44/I44"),),
         {"roll.nonlinear_restoring": "a decay from a small initial heel (< 3 deg)"},
+        family="roll.period",
     ),
     Effect(
         "roll.heel_bias", "Static heel (list)",
@@ -114,6 +121,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         ("roll_decay",),
         (P("phi_c_deg", "deg", 0.0, 2.0, 0.05, "M_c / (W GM): the heel the friction moment alone would hold"),),
         {"roll.cubic_damping": "a decay from a smaller initial heel: dry friction matters most at small amplitude"},
+        family="roll.damping_law",
     ),
     Effect(
         "roll.parametric_excitation", "Parametric excitation: GZ varying along the wave",
@@ -135,6 +143,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "seed 000 sec. 5, Fig. 23", ("gz",),
         (P("sinkage_m", "m", -0.5, 0.5, 0.0, "sinkage at the LCG, down +"),
          P("trim_deg", "deg", -10.0, 10.0, 0.0, "trim, bow up +")),
+        family="gz.attitude",
     ),
     Effect(
         "gz.kg_shift", "KG different from the stated one",
@@ -142,6 +151,10 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "a residual proportional to sin(heel): zero upright, largest near 90 deg",
         "IS Code 2008 Part B; any stability text (GZ = KN - KG sin phi)", ("gz",),
         (P("dkg_m", "m", -2.0, 2.0, 0.0, "rise of G above the stated KG"),),
+        {"gz.running_attitude": "heel tests at rest and at speed: the running attitude changes with speed, KG "
+                                "does not; or an inclining test for KG",
+         "gz.wave_profile": "a heel test in calm water, or with the crest at another position",
+         "gz.free_trim": "heels beyond deck-edge immersion, where trim matters and sin(heel) does not change it"},
     ),
     Effect(
         "gz.free_trim", "Free trim",
@@ -156,6 +169,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "seed 001 Figs. 8-10", ("gz",),
         (P("wave_height_m", "m", 0.0, 20.0, 0.1, "crest-to-trough height"),
          P("crest_x_over_L", "-", 0.0, 1.0, 0.5, "crest position / L from the hull origin")),
+        family="gz.attitude",
     ),
     # ------------------------------------------------------------------------------ resistance
     Effect(
@@ -171,6 +185,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
                                            "grows steeply as the trim falls, the friction of the bottom does not",
          "resistance.appendage_drag": "runs at two LCGs (two trims), or with the appendages removed: spray drag "
                                       "depends on the trim, appendage drag does not"},
+        family="resistance.drag",
     ),
     Effect(
         "resistance.air_drag", "Aerodynamic drag",
@@ -182,6 +197,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
          "resistance.roughness_allowance": "runs at two displacements: roughness drag follows the wetted bottom "
                                            "area, which grows with the load, air drag does not; or a wind-tunnel "
                                            "test of the above-water body"},
+        family="resistance.drag",
     ),
     Effect(
         "resistance.appendage_drag", "Appendage drag",
@@ -193,6 +209,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
                                            "roughness drag follows the wetted bottom area, appendage drag does not",
          "resistance.air_drag": "appendage drag scales with water density: a run in fresh vs salt water, "
                                 "or the appendage removed"},
+        family="resistance.drag",
     ),
     Effect(
         "resistance.roughness_allowance", "Roughness allowance",
@@ -200,6 +217,7 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "a residual proportional to the friction drag: steady fraction of R at every planing speed",
         "ITTC 1978 (Delta C_F = 0.0004); Townsin (1985)", ("resistance",),
         (P("delta_cf", "-", -0.001, 0.003, 0.0, "roughness allowance Delta C_F"),),
+        family="resistance.drag",
     ),
     Effect(
         "resistance.preplaning", "Pre-planing regression below planing speed",

@@ -1,44 +1,258 @@
-"""Diagnosis: which missing physical effect explains the residual of an iteration?
+"""Diagnosis: which change to the model does the measurement ask for?
 
-Every applicable effect not yet in the iteration is added in turn and the whole configuration
-refitted (:func:`candidate_fit`, one Celery part each). :func:`rank` then scores the candidates:
+:func:`diagnose` is the one entry point (tests, the ``study_diagnose`` job, the benchmarks):
+it fits the current model, refits every move of :mod:`.moves` (add a candidate, remove an
+included effect, replace one by a look-alike, then the best two additions jointly) and
+:func:`conclude` scores them on one criterion, the BIC on an effective sample size
+(:mod:`.evidence`), against the current model:
 
-* the evidence: Delta BIC = BIC(current) - BIC(with the candidate), positive when the candidate
-  earns its parameters (Kass & Raftery 1995: > 10 is "very strong");
-* the share of the residual it explains, 1 - RSS(with)/RSS(current);
-* rejections: a fitted parameter on its physical bound (the data push it outside what is
-  physical, or to "absent"), or a parameter that cannot be identified apart from the base
-  (|correlation| > 0.98 with another parameter, e.g. lift damping vs linear damping at one
-  speed).
+* Delta BIC = BIC(current) - BIC(after the move), positive when the move earns its parameters;
+* the share of the residual an addition explains, 1 - RSS(after)/RSS(current);
+* rejections: a parameter of an added effect on its physical bound (the data push it outside
+  what is physical, or to "absent"), or one that cannot be told apart from another
+  (|correlation| > ``CORRELATION_LIMIT``, e.g. lift damping vs linear damping at one speed).
 
-A candidate is significant when Delta BIC > ``BIC_THRESHOLD`` and it explains more than
-``SHARE_THRESHOLD`` of the residual. No significant candidate gives the verdict
-``no_significant_missing_effect`` (a residual of pure noise gains ~1 in n ln RSS per
-parameter, less than ln n). Two significant candidates whose evidence differs by less than
-``TIE_BIC`` (an evidence ratio under e^3 = 20) cannot be told apart by this data; the catalog
-says what measurement would separate them.
+An addition or a replacement is significant above ``BIC_THRESHOLD`` (additions must also explain
+more than ``SHARE_THRESHOLD`` of the residual); a removal above ``REMOVE_THRESHOLD`` (the effect
+no longer earns its parameters); a joint addition must beat the best single one by
+``BIC_THRESHOLD``. The ``recommendation`` is the best significant move; moves within ``TIE_BIC``
+of it (an evidence ratio under e^3 = 20) are ``alternatives`` the data cannot choose between, and
+then the preferred one is the physically plausible one (:meth:`KindModel.doubtful`), then the one
+with fewer parameters, then the catalog's order (the textbook form first). A move back to a model
+the study has already left (``history``) is never recommended, so following the recommendations
+cannot cycle.
+
+Verdicts: ``missing_effect`` (a clear recommendation that adds physics),
+``missing_effect_not_separable`` (a clear residual, but the candidates that explain it cannot be
+told apart, or its size cannot be told apart from the base model's parameters: the catalog says
+what measurement would separate them), ``no_significant_missing_effect``.
 """
 
 from __future__ import annotations
 
+import logging
 import math
 
 import numpy as np
 
-from .catalog import get_effect
+from . import evidence
+from .catalog import EFFECTS, get_effect
 from .fitting import FitResult, fit, parameters_for
 from .model import KindModel
+from .moves import Move, first_moves, fit_move
+
+log = logging.getLogger(__name__)
 
 BIC_THRESHOLD = 10.0
+REMOVE_THRESHOLD = 2.0
 SHARE_THRESHOLD = 0.05
 TIE_BIC = 6.0
-CORRELATION_LIMIT = 0.98
+CORRELATION_LIMIT = 0.999
 MAX_SIGNATURE_POINTS = 800
+_KIND_ORDER = {"add": 0, "replace": 1, "remove": 2, "joint": 3}
 
 
-def candidate_fit(model: KindModel, prep, current: FitResult, effect_id: str) -> FitResult:
-    """Refit with ``effect_id`` added, starting from the current values."""
-    return fit(model, prep, tuple(current.effects) + (effect_id,), start=current.values)
+def diagnose(model: KindModel, prep, effects: tuple[str, ...] = (), start: dict | None = None,
+             history: list[list[str]] | None = None, progress=None) -> dict:
+    """Fit ``effects``, every move from them, and conclude (see the module docstring).
+    ``history``: the effects of the study's earlier iterations, oldest first."""
+    with np.errstate(all="ignore"):
+        current = fit(model, prep, tuple(effects), start=start)
+    moves = first_moves(model, prep, current.effects)
+    fits = {}
+    for i, move in enumerate(moves):
+        if progress:
+            progress(i / (len(moves) + 1), f"fitting {move.kind} {' '.join(move.add + move.remove)}")
+        fits[move.key] = safe_fit(model, prep, current, move)
+    return conclude(model, prep, current, moves, fits, history)
+
+
+def follow_recommendations(model: KindModel, prep, effects: tuple[str, ...] = (), max_steps: int = 8) -> list[dict]:
+    """Diagnose, apply the recommended move, repeat until there is none (or ``max_steps``):
+    what a user clicking the recommendation does. Returns the diagnoses in order; the last one's
+    ``current.effects`` is the final model."""
+    history: list[list[str]] = []
+    steps: list[dict] = []
+    start = None
+    for _ in range(max_steps):
+        d = diagnose(model, prep, tuple(effects), start=start, history=history)
+        steps.append(d)
+        if d["recommended_move"] is None:
+            break
+        history.append(list(effects))
+        effects, start = tuple(d["recommended_move"]["effects"]), d["current"]["values"]
+    return steps
+
+
+def safe_fit(model: KindModel, prep, current: FitResult, move: Move) -> FitResult | str:
+    """The move's fit, or why it failed (one failing move must not sink the diagnosis)."""
+    try:
+        with np.errstate(all="ignore"):
+            return fit_move(model, prep, current, move)
+    except Exception as exc:
+        log.warning("fitting move %s failed", move.key, exc_info=True)
+        return f"{type(exc).__name__}: {exc}"
+
+
+def conclude(model: KindModel, prep, current: FitResult, moves: list[Move], fits: dict[str, FitResult | str],
+             history: list[list[str]] | None = None, refit=True) -> dict:
+    """Score the fitted moves, add the joint move (fitted here unless ``refit`` is False) and
+    return the report: ``verdict``, ``summary``, ``recommendation``, ``alternatives``, ``moves``,
+    ``candidates`` (the additions, best first), ``indistinguishable``, ``evidence``."""
+    moves = list(moves)
+    rows = _score_all(model, prep, current, moves, fits, history)
+    joint = _joint_move(rows)
+    if joint is not None and refit:
+        moves.append(joint)
+        fits = {**fits, joint.key: safe_fit(model, prep, current, joint)}
+        rows = _score_all(model, prep, current, moves, fits, history)
+    return _report(model, prep, current, rows)
+
+
+# ---- scoring -------------------------------------------------------------------------------------
+
+def _score_all(model, prep, current, moves, fits, history) -> list[dict]:
+    ok = [f for f in fits.values() if isinstance(f, FitResult)]
+    best = min([current, *ok], key=lambda f: f.rss)
+    n_eff = evidence.effective_size(best.residual, getattr(prep, "segments", None))
+    rows = [_score(model, prep, current, m, fits.get(m.key, "not fitted"), n_eff, history) for m in moves]
+    singles = [r["delta_bic"] for r in rows if r["move"] == "add" and r["rejected"] is None
+               and r["delta_bic"] is not None]
+    for r in rows:
+        if r["move"] == "joint" and r["significant"] and r["delta_bic"] < max(singles, default=0) + BIC_THRESHOLD:
+            r["significant"] = False
+            r["explanation"] += (" Not recommended: it does not beat the best single addition by "
+                                 f"{BIC_THRESHOLD:g}; add one at a time.")
+    return rows
+
+
+def _owned(model, prep, fitres: FitResult, effect_ids) -> tuple[list[str], dict[str, str]]:
+    _, owner = parameters_for(model, prep, fitres.effects)
+    return [p.name for p in fitres.parameters if owner.get(p.name) in effect_ids], owner
+
+
+def _unidentifiable(fitres: FitResult, own: list[str]) -> str | None:
+    names = [p.name for p in fitres.parameters]
+    for i, a in enumerate(names):
+        if a not in own:
+            continue
+        for j, b in enumerate(names):
+            if i != j and abs(fitres.correlation[i, j]) > CORRELATION_LIMIT:
+                return f"{a} and {b} are {fitres.correlation[i, j]:+.4f} correlated"
+    return None
+
+
+def _added_when(history: list[list[str]] | None, effect_id: str, current: tuple[str, ...]) -> str:
+    """When ``effect_id`` entered the model, and what has been added since."""
+    if not history:
+        return f"{get_effect(effect_id).title.lower()} is in the model"
+    for i, effects in enumerate([*history, list(current)]):
+        if effect_id in effects:
+            before = history[i - 1] if i > 0 else []
+            since = [get_effect(e).title.lower() for e in current if e not in before and e != effect_id]
+            had = ", ".join(get_effect(e).title.lower() for e in before if e != effect_id) or "the base model only"
+            text = f"{get_effect(effect_id).title.lower()} was chosen at iteration {i}, while the model had {had}"
+            return text + (f"; since then {', '.join(since)} joined" if since else "")
+    return f"{get_effect(effect_id).title.lower()} is in the model"
+
+
+def _score(model, prep, current: FitResult, move: Move, cand, n_eff: float, history) -> dict:
+    titles = " + ".join(get_effect(e).title for e in move.add) or None
+    effects = list(move.effects(current.effects))
+    row = {"move": move.kind, "add": list(move.add), "remove": list(move.remove), "effects": effects,
+           "title": titles or "remove " + " + ".join(get_effect(e).title for e in move.remove),
+           "delta_bic": None, "score": None, "significant": False, "rejected": None, "doubtful": None,
+           "revisits": None, "fitted": {}, "fitted_parameters": []}
+    visited = [i for i, h in enumerate(history or []) if list(h) == effects]
+    if visited:
+        row["revisits"] = visited[-1]
+    if isinstance(cand, str):
+        row.update(rejected=f"fit failed: {cand}", explanation=f"The fit failed: {cand}.")
+        return row
+    n = current.n
+    dbic = evidence.bic(current.rss, n, current.k, n_eff) - evidence.bic(cand.rss, n, cand.k, n_eff)
+    share = 1.0 - cand.rss / current.rss if current.rss > 0 else 0.0
+    inflate = math.sqrt(n / max(n_eff, 1.0))
+    own, owner = _owned(model, prep, cand, move.add)
+    rejected = None
+    on_bound = [p for p in cand.at_bound if p in own]
+    if on_bound:
+        rejected = (f"fitted {', '.join(on_bound)} landed on the physical bound: the data do not support "
+                    "this effect within physical values")
+    elif (why := _unidentifiable(cand, own)) is not None:
+        rejected = f"not identifiable from this data ({why})"
+    if move.kind == "remove":
+        significant = dbic > REMOVE_THRESHOLD
+    else:
+        significant = rejected is None and dbic > BIC_THRESHOLD and (move.kind == "replace" or share > SHARE_THRESHOLD)
+    doubtful = next((w for e in move.add if (w := model.doubtful(prep, e))), None)
+    rows_p = [dict(r, stderr=None if r["stderr"] is None else r["stderr"] * inflate)
+              for r in cand.parameter_rows(owner) if r["name"] in own]
+    row.update(delta_bic=dbic, score=dbic, explained_share=share, rmse_before=current.rmse, rmse_after=cand.rmse,
+               n_effective=n_eff, significant=significant, rejected=rejected, doubtful=doubtful,
+               fitted={p: cand.values[p] for p in own}, fitted_parameters=rows_p, _fit=cand)
+    row["explanation"] = _explain(model, current, move, row, n, n_eff, history)
+    return row
+
+
+def _value_text(p: dict) -> str:
+    unit = "" if p["unit"] in ("-", "") else f" {p['unit']}"
+    sd = p.get("stderr")
+    return f"{p['name']} = {p['value']:.4g}" + (f" ± {sd:.2g}" if sd is not None else "") + unit
+
+
+def _explain(model, current: FitResult, move: Move, row: dict, n: int, n_eff: float, history) -> str:
+    fitted = ", ".join(_value_text(p) for p in row["fitted_parameters"]) or "no free parameter"
+    change = (f"the RMSE goes from {current.rmse:.4g} to {row['rmse_after']:.4g} {model.y_unit}; "
+              f"ΔBIC = {row['delta_bic']:.1f}. {evidence.describe(n, n_eff)}.")
+    if move.kind == "add":
+        effect = get_effect(move.add[0])
+        text = (f"What the residual shows: {effect.signature}. The effect: {effect.physics}. Added and refitted "
+                f"({fitted}), it explains {100 * row['explained_share']:.1f} % of the residual sum of squares: "
+                + change)
+    elif move.kind == "joint":
+        text = (f"Added together ({fitted}), {' and '.join(get_effect(e).title.lower() for e in move.add)} "
+                f"explain {100 * row['explained_share']:.1f} % of the residual: " + change)
+    elif move.kind == "replace":
+        old, new = get_effect(move.remove[0]), get_effect(move.add[0])
+        verb = "fits better" if row["delta_bic"] > 0 else "does not fit better"
+        text = (f"{new.title} in place of {old.title.lower()}: {_added_when(history, old.id, current.effects)}. "
+                f"With the model as it is now, {new.title.lower()} {verb} ({fitted}): " + change)
+    else:
+        effect = get_effect(move.remove[0])
+        verdict = ("it no longer earns its parameters: remove it" if row["significant"]
+                   else "it still earns its parameters")
+        text = f"Without {effect.title.lower()} the model is refitted: {change} {verdict[0].upper() + verdict[1:]}."
+    if row["rejected"]:
+        text += f" Rejected: {row['rejected']}."
+    elif not row["significant"] and move.kind != "remove":
+        text += " Not significant: the improvement is within what noise or correlated error would give."
+    if row["doubtful"]:
+        text += f" Physically doubtful here: {row['doubtful']}."
+    if row["revisits"] is not None:
+        text += f" This is the model of iteration {row['revisits']}, which the study has already left."
+    return text
+
+
+def _joint_move(rows: list[dict]) -> Move | None:
+    """The best two additions together (an effect pushed to a bound while the other is missing may
+    be physical beside it; unidentifiable ones are left out). Always fitted: it is the fullest model
+    near the current one, so its residual is the best estimate of the noise's correlation; it is
+    recommended only when it beats the best single addition clearly (:func:`_score_all`)."""
+    adds = sorted((r for r in rows if r["move"] == "add" and r["delta_bic"] is not None
+                   and not (r["rejected"] or "").startswith("not identifiable")), key=lambda r: -r["delta_bic"])
+    if len(adds) < 2:
+        return None
+    pair = tuple(e for e in EFFECTS if e in (adds[0]["add"][0], adds[1]["add"][0]))
+    return Move("joint", pair, ())
+
+
+# ---- the report ----------------------------------------------------------------------------------
+
+def _preference(row: dict) -> tuple:
+    order = list(EFFECTS)
+    first = min((order.index(e) for e in row["add"]), default=len(order))
+    return (row["doubtful"] is not None, len(row["effects"]) + len(row["fitted"]), _KIND_ORDER[row["move"]], first)
 
 
 def _thin(a: np.ndarray, n: int = MAX_SIGNATURE_POINTS) -> list[float]:
@@ -47,99 +261,104 @@ def _thin(a: np.ndarray, n: int = MAX_SIGNATURE_POINTS) -> list[float]:
     return [float(f"{v:.6g}") for v in a[::step]]
 
 
-def _unidentifiable(fitres: FitResult, effect_id: str, owner: dict[str, str]) -> str | None:
-    names = [p.name for p in fitres.parameters]
-    for i, a in enumerate(names):
-        if owner.get(a) != effect_id:
-            continue
-        for j, b in enumerate(names):
-            if i != j and abs(fitres.correlation[i, j]) > CORRELATION_LIMIT:
-                return f"{a} and {b} are {fitres.correlation[i, j]:+.3f} correlated"
-    return None
+def _separate_by(a: list[str], b: list[str]) -> str:
+    for x in a:
+        for y in b:
+            hint = get_effect(x).separated_by.get(y) or get_effect(y).separated_by.get(x)
+            if hint:
+                return hint
+    return "a measurement over a wider range of the regime variable, or a second record in other conditions"
 
 
-def _explain(model, effect, current: FitResult, cand: FitResult, share: float, dbic: float, owner) -> str:
-    def value(p):
-        unit = "" if p.unit in ("-", "") else f" {p.unit}"
-        sd = cand.stderr.get(p.name)
-        return f"{p.name} = {cand.values[p.name]:.4g}" + (f" ± {sd:.2g}" if sd is not None else "") + unit
-
-    fitted = ", ".join(value(p) for p in cand.parameters if owner.get(p.name) == effect.id) or "no free parameter"
-    return (f"What the residual shows: {effect.signature}. The effect: {effect.physics}. Added and refitted "
-            f"({fitted}), it lowers the RMSE from {current.rmse:.4g} to {cand.rmse:.4g} {model.y_unit}, "
-            f"explaining {100 * share:.1f} % of the residual sum of squares; ΔBIC = {dbic:.1f} "
-            f"(above {BIC_THRESHOLD:g} is strong evidence).")
+def _public(row: dict) -> dict:
+    return {k: v for k, v in row.items() if not k.startswith("_")}
 
 
-def rank(model: KindModel, prep, current: FitResult, fits: dict[str, FitResult | str]) -> dict:
-    """Score and rank candidate fits (``fits``: effect id -> FitResult, or an error message)."""
+def _report(model: KindModel, prep, current: FitResult, rows: list[dict]) -> dict:
     x = prep.measurement.x
-    rows = []
-    for eid, cand in fits.items():
-        effect = get_effect(eid)
-        if isinstance(cand, str):
-            rows.append({"effect": eid, "title": effect.title, "score": None, "significant": False,
-                         "rejected": f"fit failed: {cand}", "explanation": f"The fit failed: {cand}."})
-            continue
-        _, owner = parameters_for(model, prep, cand.effects)
-        dbic = current.bic - cand.bic
-        share = 1.0 - cand.rss / current.rss if current.rss > 0 else 0.0
-        own = [p.name for p in cand.parameters if owner.get(p.name) == eid]
-        rejected = None
-        on_bound = [n for n in cand.at_bound if n in own]
-        if on_bound:
-            rejected = (f"fitted {', '.join(on_bound)} landed on the physical bound: the data do not support "
-                        "this effect within physical values")
-        elif (why := _unidentifiable(cand, eid, owner)) is not None:
-            rejected = f"not identifiable from this data ({why})"
-        significant = rejected is None and dbic > BIC_THRESHOLD and share > SHARE_THRESHOLD
-        explanation = _explain(model, effect, current, cand, share, dbic, owner)
-        if rejected:
-            explanation += f" Rejected: {rejected}."
-        elif not significant:
-            explanation += " Not significant: the improvement is within what noise would give."
-        rows.append({
-            "effect": eid, "title": effect.title, "score": dbic, "delta_bic": dbic, "explained_share": share,
-            "rmse_before": current.rmse, "rmse_after": cand.rmse, "significant": significant, "rejected": rejected,
-            "fitted": {p.name: cand.values[p.name] for p in cand.parameters if owner.get(p.name) == eid},
-            "fitted_parameters": [r for r in cand.parameter_rows(owner) if r["effect"] == eid],
-            "explanation": explanation, "reference": effect.reference,
-            "signature": {"x": _thin(x), "residual": _thin(current.residual),
-                          "correction": _thin(cand.compared - current.compared),
-                          "x_name": model.x_name, "y_unit": model.y_unit},
-            "_prediction": cand.compared,
-        })
-    rows.sort(key=lambda r: (not r["significant"], r["rejected"] is not None, -(r["score"] or -math.inf)))
-    significant = [r for r in rows if r["significant"]]
+    eligible = [r for r in rows if r["significant"] and r["revisits"] is None]
+    recommendation, alternatives = {"add": [], "remove": []}, []
+    chosen = None
+    if eligible:
+        top = max(r["delta_bic"] for r in eligible)
+        tied = [r for r in eligible if r["delta_bic"] >= top - TIE_BIC]
+        chosen = min(tied, key=_preference)
+        alternatives = [r for r in tied if r is not chosen]
+        recommendation = {"add": list(chosen["add"]), "remove": list(chosen["remove"])}
+    else:  # nothing to gain: are other forms of an included effect just as good?
+        alternatives = [r for r in rows if r["move"] == "replace" and r["rejected"] is None
+                        and r["revisits"] is None and r["delta_bic"] is not None and r["delta_bic"] > -TIE_BIC]
+
+    adds = [r for r in rows if r["move"] == "add"]
+    adds.sort(key=lambda r: (not r["significant"], r["rejected"] is not None, -(r["score"] or -math.inf)))
     ties = []
-    if len(significant) >= 2:
-        best = significant[0]
-        for other in significant[1:]:
-            apart = float(np.sqrt(np.mean((best["_prediction"] - other["_prediction"]) ** 2)))
-            if best["score"] - other["score"] < TIE_BIC:
-                hint = (get_effect(best["effect"]).separated_by.get(other["effect"])
-                        or get_effect(other["effect"]).separated_by.get(best["effect"])
-                        or "a measurement over a wider range of the regime variable")
-                ties.append({"effects": [best["effect"], other["effect"]],
-                             "delta_bic_difference": best["score"] - other["score"], "prediction_difference": apart,
-                             "separate_by": hint})
-    for r in rows:
-        r.pop("_prediction", None)
-    for r in rows:
-        for p in ("fitted",):
-            r.setdefault(p, {})
-    if significant:
-        verdict = "missing_effect"
-        summary = (f"{significant[0]['title']} ({significant[0]['effect']}) explains "
-                   f"{100 * significant[0]['explained_share']:.0f} % of the residual (ΔBIC "
-                   f"{significant[0]['score']:.0f}).")
+    for other in alternatives if chosen is not None else []:
+        if chosen["move"] == "remove" or other["move"] == "remove":
+            continue
+        apart = float(np.sqrt(np.mean((chosen["_fit"].compared - other["_fit"].compared) ** 2)))
+        ties.append({"effects": [*chosen["add"], *other["add"]], "moves": [_move_text(chosen), _move_text(other)],
+                     "delta_bic_difference": chosen["delta_bic"] - other["delta_bic"],
+                     "prediction_difference": apart,
+                     "separate_by": _separate_by(chosen["add"] or chosen["remove"], other["add"] or other["remove"])})
+    hidden_size = [r for r in adds if r["rejected"] and r["rejected"].startswith("not identifiable")
+                   and (r["delta_bic"] or 0) > BIC_THRESHOLD and r["explained_share"] > SHARE_THRESHOLD]
+
+    if chosen is not None and chosen["move"] != "remove":
+        verdict = "missing_effect_not_separable" if ties else "missing_effect"
+        summary = f"Recommended: {_move_text(chosen)} (ΔBIC {chosen['delta_bic']:.0f}"
+        if chosen["move"] in ("add", "joint"):
+            summary += f", {100 * chosen['explained_share']:.0f} % of the residual"
+        summary += ")."
+        if chosen["doubtful"]:
+            summary += f" Physically doubtful: {chosen['doubtful']}."
         if ties:
-            summary += (" It cannot be told apart from " + ", ".join(t["effects"][1] for t in ties)
-                        + " by this data: " + "; ".join(t["separate_by"] for t in ties) + ".")
+            summary += (" The data cannot choose between it and " + "; ".join(t["moves"][1] for t in ties)
+                        + " (choose one): " + "; ".join(t["separate_by"] for t in ties) + ".")
+    elif hidden_size:
+        r = hidden_size[0]
+        verdict = "missing_effect_not_separable"
+        summary = (f"{r['title']} ({r['add'][0]}) would explain {100 * r['explained_share']:.0f} % of the "
+                   f"residual, but its size cannot be told apart from the model's other parameters "
+                   f"({r['rejected'].removeprefix('not identifiable from this data ')}): "
+                   f"{_separate_by(r['add'], ['base.linear_damping', *EFFECTS])}.")
     else:
         verdict = "no_significant_missing_effect"
-        summary = ("No candidate effect improves the fit by more than noise would: the residual is consistent "
-                   "with measurement noise or with physics outside the catalog.")
-    return {"verdict": verdict, "summary": summary, "candidates": rows, "indistinguishable": ties,
-            "thresholds": {"delta_bic": BIC_THRESHOLD, "explained_share": SHARE_THRESHOLD, "tie_delta_bic": TIE_BIC,
-                           "correlation": CORRELATION_LIMIT}}
+        summary = ("No candidate effect improves the fit by more than noise or correlated error would: the residual "
+                   "is consistent with the measurement's noise or with physics outside the catalog.")
+        if chosen is not None:
+            summary += f" Recommended: {_move_text(chosen)} (it no longer earns its parameters)."
+        for r in alternatives:
+            summary += (f" Just as good (ΔBIC {r['delta_bic']:+.1f}, choose by physics): {_move_text(r)}; "
+                        f"to separate them, {_separate_by(r['add'], r['remove'])}.")
+    for r in adds:
+        if "_fit" in r:
+            r["signature"] = {"x": _thin(x), "residual": _thin(current.residual),
+                              "correction": _thin(r["_fit"].compared - current.compared),
+                              "x_name": model.x_name, "y_unit": model.y_unit}
+        r["effect"] = r["add"][0]
+        r["reference"] = get_effect(r["effect"]).reference
+    n_eff = next((r["n_effective"] for r in rows if "n_effective" in r), float(current.n))
+    return {
+        "verdict": verdict, "summary": summary, "recommendation": recommendation,
+        "current": {"effects": list(current.effects), "rmse": current.rmse, "bic": current.bic,
+                    "values": dict(current.values)},
+        "recommended_move": _public(chosen) if chosen else None,
+        "alternatives": [_public(r) for r in alternatives],
+        "moves": [_public(r) for r in sorted(rows, key=lambda r: -(r["delta_bic"] if r["delta_bic"] is not None
+                                                                   else -math.inf))],
+        "candidates": [_public(r) for r in adds], "indistinguishable": ties,
+        "evidence": {"n": current.n, "n_effective": n_eff, "criterion": "BIC on the effective sample size",
+                     "meaning": evidence.describe(current.n, n_eff)},
+        "thresholds": {"delta_bic": BIC_THRESHOLD, "remove_delta_bic": REMOVE_THRESHOLD,
+                       "explained_share": SHARE_THRESHOLD, "tie_delta_bic": TIE_BIC,
+                       "correlation": CORRELATION_LIMIT},
+    }
+
+
+def _move_text(row: dict) -> str:
+    t = {e: get_effect(e).title.lower() for e in [*row["add"], *row["remove"]]}
+    if row["move"] == "replace":
+        return f"replace {t[row['remove'][0]]} by {t[row['add'][0]]}"
+    if row["move"] == "remove":
+        return f"remove {t[row['remove'][0]]}"
+    return "add " + " and ".join(t[e] for e in row["add"])

@@ -70,8 +70,10 @@ def _score(rss: float, n: int, k: int) -> tuple[float, float]:
     return ll + k * math.log(n), ll + 2 * k
 
 
-def fit(model: KindModel, prep, effects: tuple[str, ...], start: dict[str, float] | None = None) -> FitResult:
-    """Fit the base parameters and those of ``effects`` to the measurement of ``prep``."""
+def fit(model: KindModel, prep, effects: tuple[str, ...], start: dict[str, float] | None = None,
+        max_nfev: int = 400) -> FitResult:
+    """Fit the base parameters and those of ``effects`` to the measurement of ``prep``
+    (``max_nfev``: trust-region steps at most, each with one finite-difference Jacobian)."""
     params, _ = parameters_for(model, prep, effects)
     observed = model.observed(prep)
     span = float(np.ptp(observed)) or 1.0
@@ -100,7 +102,7 @@ def fit(model: KindModel, prep, effects: tuple[str, ...], start: dict[str, float
     best = None
     for attempt, zs in enumerate(_starts(z0)):
         sol = least_squares(residual, zs, bounds=(0.0, 1.0), method="trf", x_scale=1.0, diff_step=1e-6,
-                            xtol=1e-9, ftol=1e-9, gtol=1e-9, max_nfev=400)
+                            xtol=1e-9, ftol=1e-9, gtol=1e-9, max_nfev=max_nfev)
         if best is None or sol.cost < best.cost * (1 - 1e-9):
             best = sol
         # Other starts only guard a cold fit against a local minimum on a bound; a warm start

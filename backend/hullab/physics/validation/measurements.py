@@ -13,8 +13,9 @@ kind                required columns             optional        min. rows
 ``rao``             ``omega_radps, rao``                         4
 ==================  ===========================  ==============  ==========
 
-The first column listed is the independent variable ``x``; it must be strictly increasing
-(time, heel, speed, frequency). RAO ``rao`` is heave in m/m, pitch and roll as rotation amplitude
+The first column listed is the independent variable ``x``: time must be strictly increasing;
+heel, speed and frequency non-decreasing, so that repeat runs at the same heel, speed or
+frequency are kept as they are (each one a sample of the fit). RAO ``rao`` is heave in m/m, pitch and roll as rotation amplitude
 over the wave slope k zeta_a (see the study's ``conditions.mode``).
 
 Rules: UTF-8 text (a byte-order mark is dropped); lines whose first cell starts with ``#`` are
@@ -168,14 +169,23 @@ def parse_measurement_csv(kind: str, data: bytes | str) -> Measurement:
     cols = {c: table[:, index[c]] for c in header}
     x_name, y_name = required
     x = cols[x_name]
-    steps = np.diff(x)
-    bad = np.flatnonzero(~(steps > 0))
+    bad = np.flatnonzero(_out_of_order(x_name, x))
     if bad.size:
         i = int(bad[0]) + 1
-        raise MeasurementCSVError(lines[i], x_name, f"{x_name} = {x[i]:g} is not greater than {x[i - 1]:g} on "
-                                                    f"line {lines[i - 1]}: {x_name} must be strictly increasing")
+        rule = _order_rule(x_name)
+        raise MeasurementCSVError(lines[i], x_name, f"{x_name} = {x[i]:g} is {'not greater than' if rule == 'strictly increasing' else 'less than'} "
+                                                    f"{x[i - 1]:g} on line {lines[i - 1]}: {x_name} must be {rule}")
     extra = {c: cols[c] for c in optional if c in cols}
     return Measurement(kind=kind, x_name=x_name, y_name=y_name, x=x, y=cols[y_name], extra=extra)
+
+
+def _order_rule(x_name: str) -> str:
+    return "strictly increasing" if x_name == "time_s" else "non-decreasing (repeat runs may share a value)"
+
+
+def _out_of_order(x_name: str, x: np.ndarray) -> np.ndarray:
+    steps = np.diff(x)
+    return ~(steps > 0) if x_name == "time_s" else ~(steps >= 0)
 
 
 def measurement_from_columns(kind: str, columns: dict) -> Measurement:
@@ -214,7 +224,7 @@ def measurement_from_columns(kind: str, columns: dict) -> Measurement:
     if not MIN_ROWS[kind] <= n <= MAX_ROWS:
         raise ValueError(f"measurement.{x_name}: {n} samples; a {kind} measurement needs "
                          f"{MIN_ROWS[kind]} to {MAX_ROWS}")
-    if not (np.diff(arrays[x_name]) > 0).all():
-        raise ValueError(f"measurement.{x_name}: must be strictly increasing")
+    if _out_of_order(x_name, arrays[x_name]).any():
+        raise ValueError(f"measurement.{x_name}: must be {_order_rule(x_name)}")
     return Measurement(kind=kind, x_name=x_name, y_name=y_name, x=arrays[x_name], y=arrays[y_name],
                        extra={c: arrays[c] for c in optional if c in arrays})

@@ -85,6 +85,12 @@ class KindModel(ABC):
     def extra_metrics(self, prep, yhat: np.ndarray) -> dict:
         return {}
 
+    def doubtful(self, prep, effect_id: str) -> str | None:
+        """Why ``effect_id`` is physically doubtful under this study's conditions, if it is
+        (e.g. dry friction on a free-floating model): such a winner is flagged, and a look-alike
+        within the tie is preferred."""
+        return None
+
     def noise_floor(self, prep) -> float | None:
         """A known measurement resolution in y units, if any (for 'cannot be told apart')."""
         return None

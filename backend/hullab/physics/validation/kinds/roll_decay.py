@@ -64,6 +64,7 @@ class RollDecayPrep:
     weight_N: float
     beta_lift: float  # Ikeda lift damping at the test speed over I44 [1/s]
     speed_mps: float
+    mounting: str
     heel_grid: tuple[float, float, int]  # (start rad, step rad, n) of the GZ/GM table
     restoring: list[float]  # GZ/GM [rad] on the grid
     substeps: int
@@ -74,7 +75,11 @@ class RollDecayModel(KindModel):
     kind = "roll_decay"
     x_name, y_name, x_unit, y_unit = "time_s", "roll_deg", "s", "deg"
     base_title = "linear restoring (hydrostatic GM, dry inertia) + linear damping fitted to the data"
-    condition_keys = ("loading", "speed_mps", "water")
+    condition_keys = ("loading", "speed_mps", "water", "mounting")
+    condition_docs = {"mounting": {
+        "type": "string", "enum": ["free", "rig"], "default": "free", "required": False,
+        "description": "how the model was held: free (floating free, or a ship at sea) or rig (on a roll "
+                       "rig's bearing, where dry friction is physical)"}}
 
     def prepare(self, hull, conditions: dict, measurement: Measurement) -> RollDecayPrep:
         loading = loading_from(conditions)
@@ -83,6 +88,9 @@ class RollDecayModel(KindModel):
         speed = float(conditions.get("speed_mps", 0.0) or 0.0)
         if not (math.isfinite(speed) and speed >= 0):
             raise ValueError("conditions.speed_mps: must be >= 0")
+        mounting = conditions.get("mounting", "free")
+        if mounting not in ("free", "rig"):
+            raise ValueError("conditions.mounting: must be 'free' or 'rig'")
         geom = roll_geometry(hull, loading)
         if not geom.gm_m > 0:
             raise ValueError(f"conditions.loading.KG_m: GM = {geom.gm_m:.4g} m is not positive")
@@ -114,6 +122,7 @@ class RollDecayModel(KindModel):
         substeps = max(1, math.ceil(dt_med / ((2 * math.pi / w0) / 40)))
         return RollDecayPrep(measurement=m, t=(m.x - m.x[0]).tolist(), w0=w0, gm_m=geom.gm_m, I44_kgm2=I44,
                              weight_N=weight, beta_lift=b_lift / I44, speed_mps=speed,
+                             mounting=mounting,
                              heel_grid=(-math.radians(heels[-1]), math.radians(step_deg), full.size),
                              restoring=full.tolist(), substeps=substeps, warnings=warnings + list(geom.warnings))
 
@@ -135,6 +144,12 @@ class RollDecayModel(KindModel):
         if effect.id == "roll.speed_lift_damping" and prep.speed_mps <= 0:
             return False, "the lift damping needs forward speed (conditions.speed_mps > 0)"
         return True, ""
+
+    def doubtful(self, prep: RollDecayPrep, effect_id: str) -> str | None:
+        if effect_id == "roll.coulomb_damping" and prep.mounting != "rig":
+            return ("dry friction needs a bearing or a sliding weight, and the conditions say the model floats "
+                    "free (conditions.mounting = 'free'); a damping law that grows with the rate is more likely")
+        return None
 
     def predict(self, prep: RollDecayPrep, effects: tuple[str, ...], v: dict[str, float]) -> np.ndarray:
         return _integrate(prep, effects, v)

@@ -40,16 +40,33 @@ def _check_hidden(kind: str, hidden: dict) -> dict[str, dict[str, float]]:
     return out
 
 
+def coloured_noise(rng: np.random.Generator, n: int, sigma: float, correlation: float) -> np.ndarray:
+    """Stationary AR(1) noise of standard deviation ``sigma`` whose successive samples are
+    ``correlation`` correlated (0: white)."""
+    w = rng.normal(0.0, sigma, n)
+    if correlation == 0 or n == 0:
+        return w
+    e = np.empty(n)
+    e[0] = w[0]
+    scale = np.sqrt(1.0 - correlation**2)
+    for i in range(1, n):
+        e[i] = correlation * e[i - 1] + scale * w[i]
+    return e
+
+
 def synthesize(hull, kind: str, conditions: dict, hidden: dict | None = None, *, noise_relative: float = 0.01,
-               noise_std: float | None = None, seed: int = 0) -> Measurement:
+               noise_std: float | None = None, noise_correlation: float = 0.0, seed: int = 0) -> Measurement:
     """Noise-free truth from the kind's simulator plus Gaussian noise of standard deviation
-    ``noise_std`` (measurement units) or ``noise_relative`` x max |y|."""
+    ``noise_std`` (measurement units) or ``noise_relative`` x max |y|, white or coloured
+    (AR(1) with ``noise_correlation`` between successive samples)."""
     if kind not in TRUTHS:
         raise ValueError(f"kind: must be one of {', '.join(TRUTHS)}")
     if not (0 <= noise_relative <= 0.5):
         raise ValueError("noise_relative: must lie in [0, 0.5]")
     if noise_std is not None and not (np.isfinite(noise_std) and noise_std >= 0):
         raise ValueError("noise_std: must be >= 0")
+    if not (0 <= noise_correlation < 1):
+        raise ValueError("noise_correlation: must lie in [0, 1)")
     try:
         module = importlib.import_module(f"{__name__}.{TRUTHS[kind]}")
     except ImportError:
@@ -57,7 +74,7 @@ def synthesize(hull, kind: str, conditions: dict, hidden: dict | None = None, *,
     truth = module.truth(hull, conditions, _check_hidden(kind, hidden))
     rng = np.random.default_rng(seed)
     sigma = noise_std if noise_std is not None else noise_relative * float(np.max(np.abs(truth.y)))
-    truth.y = truth.y + rng.normal(0.0, sigma, truth.y.shape)
+    truth.y = truth.y + coloured_noise(rng, truth.y.size, sigma, noise_correlation)
     return truth
 
 

@@ -1,0 +1,163 @@
+"""A self-check of the diagnosis that cannot be tuned to: random synthetic cases, followed to the end.
+
+Each case is a hull, a measurement kind with the hull's own conditions, hidden effects with random
+magnitudes (none for a noise-only control) and noise, white or coloured (AR(1), up to 0.99
+correlation between successive samples), made by the kind's truth simulator
+(:mod:`.synth`, written apart from the diagnosed model). :func:`run_case` follows the
+recommendations of :func:`.diagnosis.diagnose` from the base model and reports whether the hidden
+effects ended in the model, whether a wrong one did, and the verdicts on the way. The test suite
+and ``benchmarks/diagnosis_sweep.py`` draw from the same generator.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .diagnosis import follow_recommendations
+from .kinds import model_for
+from .synth import synthesize
+
+
+@dataclass
+class Case:
+    hull: str
+    kind: str
+    conditions: dict  # the study's conditions (what the user would give)
+    synth_conditions: dict  # plus the truth simulator's set-up
+    hidden: dict[str, dict[str, float]]
+    noise_relative: float
+    noise_correlation: float
+    seed: int
+
+
+@dataclass
+class Outcome:
+    case: Case
+    final: tuple[str, ...]
+    verdicts: list[str]
+    found: bool  # every hidden effect is in the final model
+    wrong: list[str] = field(default_factory=list)  # effects in the final model that were not hidden
+    offered: bool = False  # a missing hidden effect is offered as a just-as-good alternative at the end
+
+    @property
+    def control(self) -> bool:
+        return not self.case.hidden
+
+    @property
+    def false_alarm(self) -> bool:
+        return self.control and "missing_effect" in self.verdicts
+
+
+def _hull(name: str):
+    from ..hull import library
+
+    return {"box": library.box_barge, "wigley": library.wigley_demo, "containership": library.containership,
+            "v_hull": lambda: library.v_hull("III"), "tc60": library.tc60}[name]()
+
+
+_LOADINGS = {
+    "box": {"draft_m": 1.5, "KG_m": 2.0, "kxx_m": 2.1, "kyy_m": 5.0},
+    "wigley": {"draft_m": 0.25, "KG_m": 0.15, "kxx_m": 0.14, "kyy_m": 1.0, "water": "fresh"},
+    "containership": {"draft_m": 10.3, "KG_m": 13.678, "LCG_m": 130.287, "kxx_m": 11.4, "kyy_m": 68.0},
+}
+
+#: (kind, hulls it is drawn on)
+KIND_HULLS = {
+    "roll_decay": ("box", "wigley", "containership"),
+    "gz": ("box", "wigley", "containership"),
+    "rao": ("wigley", "containership"),
+    "resistance": ("v_hull", "tc60"),
+}
+
+
+def _conditions(kind: str, hull: str, rng: np.random.Generator) -> tuple[dict, dict]:
+    """(study conditions, truth set-up) of one random test on this hull."""
+    if kind == "resistance":
+        loading = ({"KG_m": 0.05, "displacement_kg": 1.9, "water": "fresh"} if hull == "v_hull"
+                   else {"KG_m": 0.05, "draft_m": 0.044, "water": "fresh"})
+        cond = {"loading": loading}
+        return cond, {**cond, "n_speeds": int(rng.integers(12, 25))}
+    loading = dict(_LOADINGS[hull])
+    if kind == "roll_decay":
+        cond = {"loading": loading, "speed_mps": 0.0}
+        return cond, {**cond, "initial_roll_deg": float(rng.uniform(8.0, 25.0)),
+                      "linear_damping_ratio": float(rng.uniform(0.01, 0.05))}
+    if kind == "gz":
+        loading.pop("kxx_m"), loading.pop("kyy_m")
+        cond = {"loading": loading}
+        return cond, cond
+    mode = str(rng.choice(["roll", "heave"]))
+    cond = {"loading": loading, "mode": mode, "speed_mps": 0.0, "heading_deg": 90.0 if mode == "roll" else 180.0}
+    return cond, cond
+
+
+def control_cases(n: int, seed: int = 0, correlations=(0.0, 0.5, 0.9, 0.99)) -> list[Case]:
+    """``n`` noise-only controls over every kind and hull, white and coloured noise."""
+    rng = np.random.default_rng(seed)
+    pairs = [(k, h) for k, hs in KIND_HULLS.items() for h in hs]
+    cases = []
+    for i in range(n):
+        kind, hull = pairs[i % len(pairs)]
+        cond, synth_cond = _conditions(kind, hull, rng)
+        cases.append(Case(hull, kind, cond, synth_cond, {}, float(rng.uniform(0.003, 0.03)),
+                          float(correlations[(i // len(pairs)) % len(correlations)]), int(rng.integers(2**31))))
+    return cases
+
+
+def run_case(case: Case, max_steps: int = 6) -> Outcome:
+    """Follow the recommendations from the base model on the case's synthetic measurement."""
+    hull = _hull(case.hull)
+    with np.errstate(all="ignore"):
+        m = synthesize(hull, case.kind, case.synth_conditions, case.hidden, noise_relative=case.noise_relative,
+                       noise_correlation=case.noise_correlation, seed=case.seed)
+        model = model_for(case.kind)
+        prep = model.prepare(hull, case.conditions, m)
+        steps = follow_recommendations(model, prep, max_steps=max_steps)
+    final = tuple(steps[-1]["current"]["effects"]) if steps else ()
+    last = steps[-1] if steps else {}
+    hidden = set(case.hidden)
+    missing = hidden - set(final)
+    offered = bool(missing) and all(any(e in a["add"] for a in last.get("alternatives", [])) for e in missing)
+    return Outcome(case, final, [d["verdict"] for d in steps], found=not missing,
+                   wrong=[e for e in final if e not in hidden], offered=offered)
+
+
+#: kind -> [(effect id, {parameter: (low, high) as a multiple of the hull scale}), ...]; the scale is
+#: 1 except where a magnitude is a length (the beam) or depends on the craft's size.
+_HIDDEN = {
+    "roll_decay": [("roll.quadratic_damping", {"b2": (0.1, 0.6)}), ("roll.added_inertia", {"a44": (0.1, 0.4)}),
+                   ("roll.nonlinear_restoring", {}), ("roll.heel_bias", {"phi0_deg": (0.5, 2.0)})],
+    "gz": [("gz.kg_shift", {"dkg_m": (0.01, 0.03)})],
+    "rao": [("rao.viscous_roll_damping", {"viscous_scale": (0.5, 2.0)}),
+            ("rao.roll_added_inertia", {"a44_scale": (1.3, 1.8)})],
+    "resistance": [("resistance.air_drag", {"cda_m2": (0.015, 0.03)}),
+                   ("resistance.whisker_spray", {"spray_scale": (0.7, 1.5)})],
+}
+_BEAM = {"box": 6.0, "wigley": 0.4, "containership": 32.2}
+
+
+def hidden_cases(n: int, seed: int = 0, correlations=(0.0, 0.5)) -> list[Case]:
+    """``n`` cases with one or two hidden effects of random magnitude over every kind and hull."""
+    rng = np.random.default_rng(seed + 1)
+    pairs = [(k, h) for k, hs in KIND_HULLS.items() for h in hs]
+    cases = []
+    for i in range(n):
+        kind, hull = pairs[i % len(pairs)]
+        cond, synth_cond = _conditions(kind, hull, rng)
+        pool = _HIDDEN[kind]
+        if kind == "rao" and cond.get("mode") != "roll":
+            continue
+        if kind == "gz":
+            synth_cond = {**synth_cond, "heels_deg": [float(h) for h in range(0, 81, 4)]}
+        count = 1 + int(rng.random() < 0.4)
+        picks = rng.choice(len(pool), size=min(count, len(pool)), replace=False)
+        hidden = {}
+        for j in sorted(picks):
+            eid, ranges = pool[j]
+            scale = _BEAM.get(hull, 1.0) if kind == "gz" else 1.0
+            hidden[eid] = {p: float(rng.uniform(lo, hi) * scale) for p, (lo, hi) in ranges.items()}
+        cases.append(Case(hull, kind, cond, synth_cond, hidden, float(rng.uniform(0.003, 0.02)),
+                          float(correlations[i % len(correlations)]), int(rng.integers(2**31))))
+    return cases

@@ -1,0 +1,72 @@
+"""Honest evidence on correlated residuals (issue 10, part 2).
+
+References: the integrated autocorrelation time of AR(1) noise with lag-1 correlation rho is
+(1 + rho)/(1 - rho) (Sokal 1997, eq. 2.21 for an exponential autocorrelation); white noise has
+tau = 1. The false-positive target is the issue's: on noise-only controls, white and coloured
+(AR(1) up to 0.99 per sample), over every kind, at most 1 in 20 gives a missing-effect verdict.
+"""
+
+import numpy as np
+import pytest
+
+from hullab.physics.validation import evidence
+from hullab.physics.validation.selfcheck import control_cases, run_case
+from hullab.physics.validation.synth import coloured_noise
+
+
+def test_white_noise_counts_every_sample():
+    """tau of 20 000 white samples within 10 % of 1."""
+    r = np.random.default_rng(1).normal(size=20_000)
+    assert evidence.autocorrelation_time(r) == pytest.approx(1.0, abs=0.1)
+    assert evidence.effective_size(r) == pytest.approx(20_000, rel=0.1)
+
+
+@pytest.mark.parametrize("rho", [0.5, 0.9, 0.99])
+def test_ar1_noise_has_the_analytic_autocorrelation_time(rho):
+    """tau of 200 000 AR(1) samples within 15 % of (1 + rho)/(1 - rho) (Sokal 1997)."""
+    e = coloured_noise(np.random.default_rng(2), 200_000, 1.0, rho)
+    assert np.std(e) == pytest.approx(1.0, rel=0.1)
+    assert evidence.autocorrelation_time(e) == pytest.approx((1 + rho) / (1 - rho), rel=0.15)
+
+
+def test_segments_are_counted_apart():
+    """Two records stacked: n_eff is the sum of each record's n / tau, not the tau of the join."""
+    rng = np.random.default_rng(3)
+    a, b = coloured_noise(rng, 50_000, 1.0, 0.9), rng.normal(size=50_000)
+    both = np.concatenate([a, b])
+    n_eff = evidence.effective_size(both, [slice(0, 50_000), slice(50_000, 100_000)])
+    assert n_eff == pytest.approx(50_000 / 19 + 50_000, rel=0.1)
+
+
+def test_short_curve_correlation_is_not_underestimated():
+    """On 13 points of AR(1) noise at rho 0.9 the sample lag-1 correlation is biased low; the
+    bias-corrected AR(1) floor keeps the median tau over 400 draws above 3 (the true 19 cannot be
+    seen in 13 points, but counting them as 13 independent samples would be wrong)."""
+    rng = np.random.default_rng(4)
+    taus = [evidence.autocorrelation_time(coloured_noise(rng, 13, 1.0, 0.9)) for _ in range(400)]
+    white = [evidence.autocorrelation_time(rng.normal(size=13)) for _ in range(400)]
+    assert np.median(taus) > 3.0
+    assert np.median(white) < 1.6
+
+
+def test_the_number_is_explained():
+    assert "all 2000 samples count" in evidence.describe(2000, 1990.0)
+    assert "count as 20 independent" in evidence.describe(2000, 20.0)
+
+
+def test_noise_only_controls_stay_clean_on_every_kind():
+    """36 noise-only controls (roll decay on box, Wigley and containership; GZ on the same; RAO
+    roll or heave on Wigley and containership; resistance on V-hull III and TC-60), noise 0.3-3 %
+    of max |y|, AR(1) correlation 0, 0.5, 0.9 and 0.99; the recommendations are followed from
+    the base model. A missing-effect verdict (separable or not) at any step is a false alarm: at
+    most 1 in 20. The rate is printed (pytest -s)."""
+    outcomes = [run_case(c) for c in control_cases(36, seed=20261218)]
+    alarms = [o for o in outcomes if any(v.startswith("missing_effect") for v in o.verdicts)]
+    by_corr = {}
+    for o in outcomes:
+        by_corr.setdefault(o.case.noise_correlation, []).append(o in alarms)
+    print("\nfalse-alarm rate by noise correlation:",
+          {k: f"{sum(v)}/{len(v)}" for k, v in sorted(by_corr.items())},
+          f"overall {len(alarms)}/{len(outcomes)}")
+    assert len(alarms) <= len(outcomes) / 20, [(o.case.kind, o.case.hull, o.case.noise_correlation, o.final)
+                                              for o in alarms]
