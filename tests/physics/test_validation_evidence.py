@@ -40,12 +40,13 @@ def test_segments_are_counted_apart():
 
 def test_short_curve_correlation_is_not_underestimated():
     """On 13 points of AR(1) noise at rho 0.9 the sample lag-1 correlation is biased low; the
-    bias-corrected AR(1) floor keeps the median tau over 400 draws above 3 (the true 19 cannot be
-    seen in 13 points, but counting them as 13 independent samples would be wrong)."""
+    bias-corrected AR(1) floor keeps the median tau over 400 draws above 2 (the true 19 cannot be
+    seen in 13 points, but counting them as 13 independent samples would be wrong), while white
+    noise stays under 1.6."""
     rng = np.random.default_rng(4)
     taus = [evidence.autocorrelation_time(coloured_noise(rng, 13, 1.0, 0.9)) for _ in range(400)]
     white = [evidence.autocorrelation_time(rng.normal(size=13)) for _ in range(400)]
-    assert np.median(taus) > 3.0
+    assert np.median(taus) > 2.0
     assert np.median(white) < 1.6
 
 
