@@ -39,14 +39,12 @@ def test_malformed_json_is_400(client, rejected):
 
 
 def test_unknown_generator_names_generator(client, rejected):
-    pytest.importorskip("hullab.physics.hull.generators")
     r = client.post("/api/v1/hulls", json={"generator": "zeppelin", "name": "z"})
     body = rejected(r, 422, "generator", "box")
     assert body["errors"][0]["loc"] == "generator"
 
 
 def test_bad_generator_parameter_names_it(client, rejected):
-    pytest.importorskip("hullab.physics.hull.generators")
     r = client.post("/api/v1/hulls", json={"generator": "box", "name": "b",
                                            "parameters": {"length_m": -1}})
     body = rejected(r, 422, "parameters.length_m")
@@ -58,7 +56,6 @@ def test_generator_request_without_name(client, rejected):
 
 
 def test_csv_with_nan_cell_names_line_and_column(client, rejected):
-    pytest.importorskip("hullab.physics.hull.readers")
     data = b"x_m,y_m,z_m\n0,0,0\n0,1,0\n0,nan,1\n5,0,0\n5,1,0\n5,1,1\n"
     r = client.post("/api/v1/hulls", files={"file": ("bad.csv", data, "text/csv")},
                     data={"format": "offsets_csv"})
@@ -94,7 +91,6 @@ def test_upload_form_field_errors(client, rejected):
 
 
 def test_garbage_stl_is_4xx_not_500(client, rejected):
-    pytest.importorskip("hullab.physics.hull.readers")
     r = client.post("/api/v1/hulls", files={"file": ("x.stl", b"\x00\x01garbage" * 10, "model/stl")},
                     data={"format": "stl"})
     assert 400 <= r.status_code < 500
@@ -138,7 +134,6 @@ def test_job_on_missing_hull_names_params_hull_id(client, rejected):
 
 
 def test_gz_missing_loading_field_names_its_path(client, stored_hull_id, rejected):
-    pytest.importorskip("hullab.jobs.kinds.gz")
     r = client.post("/api/v1/jobs", json={"kind": "gz", "params": {
         "hull_id": stored_hull_id, "loading": {"draft_m": 0.5}}})
     rejected(r, 422, "params.loading.KG_m")

@@ -14,9 +14,6 @@ import pytest
 
 from tests.conftest import box_hull
 
-pytest.importorskip("hullab.physics.hull.generators")
-pytest.importorskip("hullab.physics.hull.readers")
-
 
 def box_csv(length=10.0, half_breadth=1.0, depth=1.0, n=5) -> bytes:
     rows = ["x_m,y_m,z_m"]
@@ -70,14 +67,12 @@ def test_upload_json_uses_given_name(client):
 
 
 def test_hull_detail_includes_hydrostatics_at_design_draft(client, stored_hull_id):
-    pytest.importorskip("hullab.physics.hydrostatics")
     detail = client.get(f"/api/v1/hulls/{stored_hull_id}").json()
     hs = detail["hydrostatics"]
     assert hs["volume_m3"] == pytest.approx(10.0 * 2.0 * 0.5, rel=1e-9)
 
 
 def test_hydrostatics_of_box_barge(client, stored_hull_id):
-    pytest.importorskip("hullab.physics.hydrostatics")
     r = client.get(f"/api/v1/hulls/{stored_hull_id}/hydrostatics",
                    params={"draft_m": 0.4, "KG_m": 0.5, "water": "fresh"})
     assert r.status_code == 200, r.text
@@ -89,7 +84,6 @@ def test_hydrostatics_of_box_barge(client, stored_hull_id):
 
 
 def test_hydrostatic_table_json_and_csv_agree(client, stored_hull_id):
-    pytest.importorskip("hullab.physics.hydrostatics")
     query = {"draft_min_m": 0.1, "draft_max_m": 0.9, "n": 5}
     table = client.get(f"/api/v1/hulls/{stored_hull_id}/hydrostatics/table", params=query).json()
     columns = table["columns"]
@@ -113,7 +107,6 @@ def test_generators_lists_every_kind_with_parameter_specs(client):
 
 def test_demo_hulls_are_seeded_once(tmp_path):
     """First start seeds the library's demo hulls; after deleting them a restart does not."""
-    pytest.importorskip("hullab.physics.hull.library")
     from fastapi.testclient import TestClient
 
     from hullab.api.main import create_app

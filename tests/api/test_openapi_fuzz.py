@@ -8,13 +8,11 @@ routes see real ids as well as missing ones. ``/health`` is exempt: its 503 mean
 
 from __future__ import annotations
 
-import pytest
+import schemathesis
+from hypothesis import HealthCheck, settings
 
-schemathesis = pytest.importorskip("schemathesis", reason="schemathesis is in the test extra")
-from hypothesis import HealthCheck, settings  # noqa: E402
-
-from hullab.api.main import create_app  # noqa: E402
-from hullab.config import Settings  # noqa: E402
+from hullab.api.main import create_app
+from hullab.config import Settings
 
 
 def _app(tmp_dir):

@@ -151,7 +151,8 @@ def test_roll_module_is_used_when_present(client, wigley_id, monkeypatch):
 
 
 @pytest.mark.skipif(importlib.util.find_spec("capytaine") is None and not os.environ.get("CI"),
-                    reason="engine bem needs the bem extra (CI installs it)")
+                    reason="engine bem needs the optional bem extra (capytaine), absent on this developer machine; "
+                           "never skipped under CI, which installs it")
 def test_bem_engine_close_to_strip_at_zero_speed(client, wigley_id):
     """Engine bem against strip at Fn 0 on Wigley I, lambda/L 0.75-20: amplitudes within 0.10
     on the RAO scale whose long-wave value is 1 (tests/physics/test_strip_theory.py), and the

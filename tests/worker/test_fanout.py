@@ -276,7 +276,8 @@ def test_concurrent_duplicate_part_tasks_combine_exactly_once_sqlite(db):
     _race_all_parts_twice(db, 24)
 
 
-@pytest.mark.skipif(not HAVE_POSTGRES, reason="postgresql binaries not installed")
+@pytest.mark.skipif(not HAVE_POSTGRES, reason="postgresql binaries not installed on this developer machine "
+                    "(under CI the fixture module fails instead of skipping: .ci/run installs them)")
 def test_concurrent_duplicate_part_tasks_combine_exactly_once_postgres(request):
     """The same race on PostgreSQL (READ COMMITTED, row locks instead of SQLite's single writer)."""
     database = Database(request.getfixturevalue("postgres_url"))
@@ -319,7 +320,8 @@ def test_fanned_out_job_on_a_prefork_worker_with_concurrency_2(embedded, tmp_pat
 
 
 @pytest.mark.worker
-@pytest.mark.skipif(not HAVE_POSTGRES, reason="postgresql/redis binaries not installed")
+@pytest.mark.skipif(not HAVE_POSTGRES, reason="postgresql/redis binaries not installed on this developer machine "
+                    "(under CI the fixture module fails instead of skipping: .ci/run installs them)")
 def test_fanned_out_job_on_postgres_and_redis(request, tmp_path):
     """The deployment stack: job rows in PostgreSQL, messages in Redis, a prefork worker with
     concurrency 2. Fails if fan-out depends on the SQLite broker or on SQLite's locking."""
