@@ -18,7 +18,6 @@ the pure-noise control (truth = base physics + noise) gives no_significant_missi
 import functools
 import json
 import math
-import warnings
 
 import numpy as np
 import pytest

@@ -10,7 +10,6 @@ period error is under 0.1 %.
 """
 
 import csv
-import warnings
 from pathlib import Path
 
 import numpy as np

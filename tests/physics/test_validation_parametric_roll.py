@@ -24,7 +24,6 @@ pure-noise controls give no_significant_missing_effect.
 
 import math
 import time
-import warnings
 
 import numpy as np
 import pytest

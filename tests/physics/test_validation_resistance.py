@@ -21,7 +21,6 @@ no_significant_missing_effect.
 """
 
 import time
-import warnings
 
 import numpy as np
 import pytest

@@ -10,14 +10,12 @@ minus the noise-free truth; against the noisy record the RMSE cannot fall below 
 the pure-noise control gives no_significant_missing_effect.
 """
 
-import warnings
 
 import numpy as np
 import pytest
 
 from hullab.physics.hull.library import containership, wigley_demo
 from hullab.physics.validation.iteration import run_iteration
-from hullab.physics.validation.kinds import model_for
 from hullab.physics.validation.metrics import basic_metrics
 from hullab.physics.validation.synth import synthesize
 from hullab.physics.hull.library import box_barge
