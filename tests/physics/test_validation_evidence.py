@@ -71,3 +71,15 @@ def test_noise_only_controls_stay_clean_on_every_kind():
           f"overall {len(alarms)}/{len(outcomes)}")
     assert len(alarms) <= len(outcomes) / 20, [(o.case.kind, o.case.hull, o.case.noise_correlation, o.final)
                                               for o in alarms]
+
+
+def test_separating_measurement_may_name_a_base_parameter():
+    """The not-separable verdict asks the catalog for the measurement that separates an effect from
+    the base model's parameters (``base.linear_damping``) as well as from other effects: lift
+    damping names decays at two speeds; an effect without such an entry gets the generic advice
+    instead of an error."""
+    from hullab.physics.validation.catalog import EFFECTS
+    from hullab.physics.validation.diagnosis import _separate_by
+
+    assert "two or more speeds" in _separate_by(["roll.speed_lift_damping"], ["base.linear_damping", *EFFECTS])
+    assert "wider range" in _separate_by(["roll.heel_bias"], ["base.linear_damping"])

@@ -262,9 +262,11 @@ def _thin(a: np.ndarray, n: int = MAX_SIGNATURE_POINTS) -> list[float]:
 
 
 def _separate_by(a: list[str], b: list[str]) -> str:
+    """The catalog's separating measurement between any effect of ``a`` and any of ``b`` (which may
+    name a base-model parameter such as ``base.linear_damping``)."""
     for x in a:
         for y in b:
-            hint = get_effect(x).separated_by.get(y) or get_effect(y).separated_by.get(x)
+            hint = EFFECTS[x].separated_by.get(y) or (EFFECTS[y].separated_by.get(x) if y in EFFECTS else None)
             if hint:
                 return hint
     return "a measurement over a wider range of the regime variable, or a second record in other conditions"

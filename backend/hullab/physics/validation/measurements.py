@@ -15,8 +15,8 @@ kind                required columns             optional        min. rows
 
 The first column listed is the independent variable ``x``: time must be strictly increasing;
 heel, speed and frequency non-decreasing, so that repeat runs at the same heel, speed or
-frequency are kept as they are (each one a sample of the fit). RAO ``rao`` is heave in m/m, pitch and roll as rotation amplitude
-over the wave slope k zeta_a (see the study's ``conditions.mode``).
+frequency are kept as they are (each one a sample of the fit). RAO ``rao`` is heave in m/m,
+pitch and roll as rotation amplitude over the wave slope k zeta_a (see ``conditions.mode``).
 
 Rules: UTF-8 text (a byte-order mark is dropped); lines whose first cell starts with ``#`` are
 comments and, like blank lines, are skipped anywhere; the first other line is the header; no
@@ -172,14 +172,15 @@ def parse_measurement_csv(kind: str, data: bytes | str) -> Measurement:
     bad = np.flatnonzero(_out_of_order(x_name, x))
     if bad.size:
         i = int(bad[0]) + 1
-        rule = _order_rule(x_name)
-        raise MeasurementCSVError(lines[i], x_name, f"{x_name} = {x[i]:g} is {'not greater than' if rule == 'strictly increasing' else 'less than'} "
-                                                    f"{x[i - 1]:g} on line {lines[i - 1]}: {x_name} must be {rule}")
+        relation = "not greater than" if x_name == "time_s" else "less than"
+        raise MeasurementCSVError(lines[i], x_name, f"{x_name} = {x[i]:g} is {relation} {x[i - 1]:g} on line "
+                                                    f"{lines[i - 1]}: {x_name} must be {_order_rule(x_name)}")
     extra = {c: cols[c] for c in optional if c in cols}
     return Measurement(kind=kind, x_name=x_name, y_name=y_name, x=x, y=cols[y_name], extra=extra)
 
 
 def _order_rule(x_name: str) -> str:
+    """Time never repeats; a heel, speed or frequency may (repeat runs)."""
     return "strictly increasing" if x_name == "time_s" else "non-decreasing (repeat runs may share a value)"
 
 

@@ -78,5 +78,5 @@ REVISIT_STEPS = 60
 
 def fit_move(model: KindModel, prep, current: FitResult, move: Move) -> FitResult:
     """Refit the configuration after ``move``, starting from the current fitted values."""
-    steps = REVISIT_STEPS if move.kind in ("remove", "replace") else 400
-    return fit(model, prep, move.effects(tuple(current.effects)), start=dict(current.values), max_nfev=steps)
+    budget = {"max_nfev": REVISIT_STEPS} if move.kind in ("remove", "replace") else {}
+    return fit(model, prep, move.effects(tuple(current.effects)), start=dict(current.values), **budget)

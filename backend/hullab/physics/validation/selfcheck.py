@@ -142,12 +142,13 @@ def hidden_cases(n: int, seed: int = 0, correlations=(0.0, 0.5)) -> list[Case]:
     """``n`` cases with one or two hidden effects of random magnitude over every kind and hull."""
     rng = np.random.default_rng(seed + 1)
     pairs = [(k, h) for k, hs in KIND_HULLS.items() for h in hs]
-    cases = []
-    for i in range(n):
+    cases, i = [], 0
+    while len(cases) < n:
         kind, hull = pairs[i % len(pairs)]
+        i += 1
         cond, synth_cond = _conditions(kind, hull, rng)
         pool = _HIDDEN[kind]
-        if kind == "rao" and cond.get("mode") != "roll":
+        if kind == "rao" and cond.get("mode") != "roll":  # the RAO effects are roll effects
             continue
         if kind == "gz":
             synth_cond = {**synth_cond, "heels_deg": [float(h) for h in range(0, 81, 4)]}
@@ -159,5 +160,5 @@ def hidden_cases(n: int, seed: int = 0, correlations=(0.0, 0.5)) -> list[Case]:
             scale = _BEAM.get(hull, 1.0) if kind == "gz" else 1.0
             hidden[eid] = {p: float(rng.uniform(lo, hi) * scale) for p, (lo, hi) in ranges.items()}
         cases.append(Case(hull, kind, cond, synth_cond, hidden, float(rng.uniform(0.003, 0.02)),
-                          float(correlations[i % len(correlations)]), int(rng.integers(2**31))))
+                          float(correlations[len(cases) % len(correlations)]), int(rng.integers(2**31))))
     return cases
