@@ -106,7 +106,7 @@ export async function render(root, params, ctx) {
   const diagCard = h("section", { class: "card", id: "st-diagnosis" },
     h("div", { class: "card-head" },
       h("div", {}, h("h3", {}, "Diagnosis: which effect is missing?"),
-        h("div", { class: "sub" }, "Every applicable catalog effect not in the iteration is added and refitted, scored by ΔBIC and by the share of the residual it explains, and ranked."))),
+        h("div", { class: "sub" }, "Every move from the iteration is refitted — add a catalog effect, remove or replace an included one — and scored by ΔBIC on the record's effective sample size; the best significant move is recommended."))),
     h("div", { class: "actions st-diag-actions" }, diagBtn, diagHint),
     diagProgress.el, diagError, diagBody);
 
@@ -430,7 +430,7 @@ export async function render(root, params, ctx) {
     if (!d) {
       diagProgress.hide();
       diagBody.append(h("p", { class: "muted", id: "st-diag-empty" }, sel && lt && sel.index === lt.index
-        ? "No diagnosis of this iteration yet. “Diagnose” fits every candidate effect (one worker part each) and ranks them."
+        ? "No diagnosis of this iteration yet. “Diagnose” refits every move (add, remove, replace; one worker part each) and recommends the best."
         : `Iteration ${sel ? sel.index : DASH} was not diagnosed.`));
       return;
     }
@@ -766,11 +766,20 @@ function moveText(m) {
 }
 
 // The recommended move as one button, the near-equivalent alternatives beside it.
-function recommendationBlock(r, canAdd, onMove) {
+function recommendationBlock(r, canAdd, onMove, latest, sel) {
   const rec = r.recommended_move;
   const alts = arr(r.alternatives);
   if (!rec && !alts.length) return null;
+  // A later iteration made exactly this move: say so instead of offering it again.
+  const sameEffects = (a, b) => a.length === b.length && a.every((e) => b.includes(e));
+  const appliedIn = (m) => (latest && sel && latest.index > sel.index && sameEffects(arr(m.effects), arr(latest.effects))
+    ? latest.index : null);
   const button = (m, primary) => {
+    const done = appliedIn(m);
+    if (done !== null) {
+      return h("span", { class: "badge pass st-move-applied", title: `Iteration ${done} has exactly these effects` },
+        `✓ ${moveText(m).toLowerCase()}: iteration ${done}`);
+    }
     const b = h("button", { type: "button", class: `btn small ${primary ? "primary" : ""} st-move`, "data-add": arr(m.add).join(" "),
       "data-remove": arr(m.remove).join(" "), disabled: !canAdd,
       title: canAdd ? "A new iteration with this change (POST /studies/{id}/iterations)" : "Changes apply to the latest iteration" },
@@ -808,7 +817,7 @@ function renderDiagnosisResult(d, sel, canAdd, onAdd, latest, onMove) {
   nodes.push(h("div", { class: `verdict ${missing ? "warn" : "pass"} st-verdict`, id: "st-verdict", "data-verdict": r.verdict || "" },
     h("strong", {}, VERDICTS[r.verdict] || String(r.verdict || "?")),
     h("span", { class: "st-verdict-summary" }, r.summary || "")));
-  const recBlock = recommendationBlock(r, canAdd, onMove);
+  const recBlock = recommendationBlock(r, canAdd, onMove, latest, sel);
   if (recBlock) nodes.push(recBlock);
   if (r.evidence && r.evidence.meaning) nodes.push(h("div", { class: "hint st-evidence" }, r.evidence.meaning, "."));
   const th = r.thresholds || {};
