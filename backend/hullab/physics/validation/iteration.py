@@ -30,6 +30,11 @@ def evaluate(model: KindModel, prep, fitres: FitResult) -> dict:
     curves = {"x": x[idx].tolist(), "measured": prep.measurement.y[idx].tolist(),
               "model": np.asarray(fitres.prediction, dtype=float)[idx].tolist(),
               "residual": fitres.residual[idx].tolist()}
+    segments = getattr(prep, "segments", None)
+    if segments and len(segments) > 1:  # which record each plotted point belongs to
+        record = np.concatenate([np.full(sg.stop - sg.start, i) for i, sg in enumerate(segments)])
+        curves["record"] = record[idx].tolist()
+        curves["record_labels"] = list(prep.labels)
     if model.compares_envelope:
         curves["measured_envelope"] = observed[idx].tolist()
         curves["model_envelope"] = fitres.compared[idx].tolist()

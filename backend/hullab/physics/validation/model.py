@@ -47,6 +47,9 @@ class KindModel(ABC):
     condition_keys: tuple[str, ...] = ()
     #: Compare envelopes instead of the signal itself (phase cannot be reproduced).
     compares_envelope: bool = False
+    #: Base parameters that belong to one record, not to the ship (e.g. a decay's release state):
+    #: a study of several records fits them once per record (:mod:`.records`).
+    record_parameters: tuple[str, ...] = ()
 
     @abstractmethod
     def prepare(self, hull, conditions: dict, measurement: Measurement) -> Any:

@@ -229,6 +229,7 @@ class ParametricRollModel(KindModel):
     x_name, y_name, x_unit, y_unit = "time_s", "roll_deg", "s", "deg"
     base_title = ("linear calm-water restoring (hydrostatic GM, dry inertia) + linear damping fitted; compared by the "
                   "roll envelope")
+    record_parameters = ("phi_start_deg", "rate_start_degps")
     condition_keys = ("loading", "speed_mps", "heading_deg", "wave_height_m", "wave_length_m")
     compares_envelope = True
 

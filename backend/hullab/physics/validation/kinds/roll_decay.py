@@ -75,6 +75,7 @@ class RollDecayModel(KindModel):
     kind = "roll_decay"
     x_name, y_name, x_unit, y_unit = "time_s", "roll_deg", "s", "deg"
     base_title = "linear restoring (hydrostatic GM, dry inertia) + linear damping fitted to the data"
+    record_parameters = ("phi_start_deg", "rate_start_degps")
     condition_keys = ("loading", "speed_mps", "water", "mounting")
     condition_docs = {"mounting": {
         "type": "string", "enum": ["free", "rig"], "default": "free", "required": False,
