@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
@@ -197,8 +198,8 @@ def test_redelivered_parent_reenqueues_only_unfinished_parts(db, counted):
 
 def test_redelivered_last_part_finishes_a_combine_its_worker_died_in(db):
     """The task of the part that completed the set claims the combine in the same transaction;
-    if its worker dies during combine, that task comes back (late ack) and must combine, while a
-    redelivery of any other part must not. Simulated by making combine raise SystemExit once
+    if its worker dies during combine, that task comes back (late ack) and, once the claim's
+    lease has passed, must combine, while a redelivery of any other part must not. Simulated by making combine raise SystemExit once
     (like a dying worker: nothing stored). Fails if the claim blocks its own redelivery (job
     stuck "combining") or lets other parts combine too."""
     job_id = submit(db, n=30, parts=3)
@@ -222,10 +223,55 @@ def test_redelivered_last_part_finishes_a_combine_its_worker_died_in(db):
 
     assert service.execute_part(job_id, 0, db.sessionmaker) == "succeeded"  # not the claimant
     assert job_row(db, job_id).status == "running" and COMBINE_CALLS == []
+    # A broker redelivers a dead worker's task only after it has gone (a lost connection, a
+    # visibility timeout): the claim is then older than the lease, as set here.
+    _age_part(db, job_id, 2, service.COMBINE_LEASE_S + 1)
     assert service.execute_part(job_id, 2, db.sessionmaker) == "succeeded"  # the claimant again
     job = job_row(db, job_id)
     assert job.status == "succeeded" and job.result["sum_squares"] == expected_sum(30)
     assert COMBINE_CALLS == [3]
+
+
+def _age_part(db, job_id, index, seconds):
+    from datetime import timedelta
+
+    from sqlalchemy import update
+
+    with db.sessionmaker() as session:
+        part = session.get(JobPart, (job_id, index))
+        session.execute(update(JobPart).where(JobPart.job_id == job_id, JobPart.index == index)
+                        .values(finished_at=part.finished_at - timedelta(seconds=seconds)))
+        session.commit()
+
+
+def test_duplicate_of_the_claiming_part_waits_for_the_live_combine(db, monkeypatch):
+    """The session-2 race: a duplicate delivery of the last part arriving while its first delivery
+    is still combining must not combine again. It waits (polling) until the first one has
+    finished the job, then returns. Simulated by calling the duplicate from inside combine.
+    Fails if a redelivery inside the lease takes the claim (combine would run twice)."""
+    job_id = submit(db, n=40, parts=2)
+    fan_out(db, job_id)
+    service.execute_part(job_id, 0, db.sessionmaker)
+    kind = KINDS[KIND]
+    seen, duplicates = [], []
+    pool = ThreadPoolExecutor(1)
+
+    def combine_with_duplicate(params, results, ctx):
+        duplicates.append(pool.submit(service.execute_part, job_id, 1, db.sessionmaker))
+        time.sleep(0.5)
+        seen.append(duplicates[0].done())  # still waiting: the first combine has not finished
+        return kind.combine(params, results, ctx)
+
+    monkeypatch.setattr(service, "COMBINE_POLL_S", 0.05)
+    KINDS[KIND] = dataclasses.replace(kind, combine=combine_with_duplicate)
+    try:
+        assert service.execute_part(job_id, 1, db.sessionmaker) == "succeeded"
+    finally:
+        KINDS[KIND] = kind
+    assert duplicates[0].result(timeout=30) == "succeeded"
+    pool.shutdown()
+    assert seen == [False]
+    assert COMBINE_CALLS == [2] and job_row(db, job_id).status == "succeeded"
 
 
 @pytest.mark.parametrize("parts", [0, 1])

@@ -30,7 +30,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from hullab.db.base import utcnow
 from hullab.db.hulls import hull_from_record
 from hullab.db.jsonsafe import sha256_hex, to_jsonable
-from hullab.db.models import HullRecord, Job, JobPart, JobStatus, PartStatus
+from hullab.db.models import HullRecord, Job, JobPart, JobStatus, PartStatus, as_utc
 from hullab.physics.hull.types import Hull
 
 from .registry import JobKind, load_kinds
@@ -41,6 +41,13 @@ PROGRESS_MIN_INTERVAL_S = 0.2
 #: Start of a fanned-out job's message while its parts' results are being combined; the message
 #: doubles as the claim on the combine (see :func:`_combining_message`).
 COMBINING_PREFIX = "combining "
+
+#: How long a combine claim is its first task's own [s]: a redelivery of the claiming part inside
+#: this lease is a duplicate delivery while the first still combines (it waits for that one to
+#: finish), after it the first task is taken to have died (its worker was killed) and the
+#: redelivery combines. Our kinds combine in seconds.
+COMBINE_LEASE_S = 120.0
+COMBINE_POLL_S = 0.25
 
 #: ``enqueue_part(job_id, index)`` publishes the task that runs one part (given by the worker).
 EnqueuePart = Callable[[str, int], object]
@@ -362,10 +369,9 @@ def execute_part(job_id: str, index: int, sessions: sessionmaker) -> str:
             return "missing"
         total = job.parts_total
         if part.status == PartStatus.succeeded.value:
-            # A redelivered part. If its first run held the combine claim and died, combine now.
-            claimed = job.status == JobStatus.running.value and _claim_combine(session, job_id, total, index)
             session.commit()
-            if claimed:
+            # A redelivered part. If its first run held the combine claim and died, combine now.
+            if _take_over_combine(sessions, job_id, total, index):
                 _combine(sessions, job_id, kinds, job.kind, job.params, total)
             return PartStatus.succeeded.value
         if job.status != JobStatus.running.value:
@@ -425,6 +431,27 @@ def execute_part(job_id: str, index: int, sessions: sessionmaker) -> str:
     if claimed:
         _combine(sessions, job_id, kinds, kind_name, raw_params, total)
     return PartStatus.succeeded.value
+
+
+def _take_over_combine(sessions: sessionmaker, job_id: str, total: int, index: int) -> bool:
+    """For a redelivered, already succeeded part: True if its task must combine. Its claim is
+    taken over only once the lease since the part finished (= the claim) has passed; until then
+    the first task may still be combining, so this one waits for the job to finish instead."""
+    while True:
+        with sessions() as session:
+            status, message = session.execute(select(Job.status, Job.message).where(Job.id == job_id)).one()
+            finished = session.scalar(select(JobPart.finished_at).where(JobPart.job_id == job_id,
+                                                                         JobPart.index == index))
+            if status != JobStatus.running.value or message != _combining_message(total, index):
+                session.commit()
+                return False
+            age = (utcnow() - as_utc(finished)).total_seconds() if finished is not None else math.inf
+            if age >= COMBINE_LEASE_S:
+                claimed = _claim_combine(session, job_id, total, index)
+                session.commit()
+                return claimed
+            session.commit()
+        time.sleep(min(COMBINE_POLL_S, COMBINE_LEASE_S - age))
 
 
 def _claim_combine(session: Session, job_id: str, total: int, index: int) -> bool:
