@@ -39,15 +39,23 @@ def test_segments_are_counted_apart():
 
 
 def test_short_curve_correlation_is_not_underestimated():
-    """On 13 points of AR(1) noise at rho 0.9 the sample lag-1 correlation is biased low; the
-    bias-corrected AR(1) floor keeps the median tau over 400 draws above 2 (the true 19 cannot be
-    seen in 13 points, but counting them as 13 independent samples would be wrong), while white
-    noise stays under 1.6."""
+    """On 13 points of AR(1) noise at rho 0.9 the sample lag-1 correlation is biased low and its
+    oscillation test is noise; the AR(1) floor at the bias-corrected correlation (raised to its
+    75 % upper bound when it exceeds a standard error) keeps the median tau above 5 and tau above
+    2.5 in 9 draws of 10 (the true 19 cannot be seen in 13 points, but counting them as 13
+    independent samples would be wrong). White noise keeps its samples: median tau under 1.25 on
+    13 points and under 1.1 on 2 000, and 2 000 samples at rho 0.5 stay within 15 % of the analytic 3
+    (Sokal 1997). 400 draws each."""
     rng = np.random.default_rng(4)
-    taus = [evidence.autocorrelation_time(coloured_noise(rng, 13, 1.0, 0.9)) for _ in range(400)]
-    white = [evidence.autocorrelation_time(rng.normal(size=13)) for _ in range(400)]
-    assert np.median(taus) > 2.0
-    assert np.median(white) < 1.6
+
+    def taus(n, rho):
+        return [evidence.autocorrelation_time(coloured_noise(rng, n, 1.0, rho)) for _ in range(400)]
+
+    short = taus(13, 0.9)
+    assert np.median(short) > 5.0 and np.percentile(short, 10) > 2.5
+    assert np.median(taus(13, 0.0)) < 1.25
+    assert np.median(taus(2000, 0.0)) < 1.1
+    assert np.median(taus(2000, 0.5)) == pytest.approx(3.0, rel=0.15)
 
 
 def test_the_number_is_explained():

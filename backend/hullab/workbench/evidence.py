@@ -15,11 +15,18 @@ positive and non-increasing), and the record counts as n_eff = n / tau independe
 (Sokal 1997). When the record is not many correlation times long (a 13-point GZ, a decay
 against noise correlated over 100 samples) the sample autocorrelation is biased low and the sum
 stops early; so where the autocorrelation decays without oscillating (it never falls below
-``OSCILLATION`` before three times its first zero), tau is at least the AR(1) value
-(1 + r)/(1 - r) with the lag-1 coefficient corrected for its small-sample bias,
-r = rho_1 + (1 + 3 rho_1)/n (Marriott & Pope 1954). An oscillating residual (a finely sampled
-roll record: lag-1 correlation near 1, yet decorrelated within a quarter period) is left to the
-sum, which handles it. The criterion is
+``OSCILLATION``, nor below three standard errors 3/sqrt(n) of a sample autocorrelation, before three
+times its first zero), tau is at least the AR(1) value (1 + r)/(1 - r). Here r is the lag-1
+coefficient corrected for its small-sample bias, rho_1 + (1 + 3 rho_1)/n (Marriott & Pope 1954),
+and, when it exceeds one standard error 1/sqrt(n) (the residual shows correlation), raised to its
+one-sided 75 % upper bound, + 0.67 sqrt((1 - r^2)/n): a short curve cannot show how correlated
+its residual is, so a correlated one is credited with some of the correlation it could still
+have, while white noise keeps its samples (13 white points count as 13; a 90 % bound lost KG
+shifts ten noise deviations strong on 21-point GZ curves at correlation 0.5). On the
+self-check's GZ controls with AR(1) noise at 0.9 (13 points, seeds 1-8) the false alarms go
+from 8 in 32 without the floor, and 5 with it at the plain estimate, to 4. An oscillating residual
+(a finely sampled roll record: lag-1 correlation near 1, yet decorrelated within a quarter period)
+is left to the sum, which handles it. The criterion is
 
     BIC_eff = n_eff ln(RSS/n) + k ln n_eff,
 
@@ -40,6 +47,8 @@ import numpy as np
 MIN_SAMPLES = 8
 #: An autocorrelation that dips below this is oscillating (no AR(1) floor).
 OSCILLATION = -0.3
+#: The one-sided 75 % normal quantile: the AR(1) floor takes the lag-1 correlation at this bound.
+CONFIDENCE_Z = 0.67
 
 
 def autocorrelation_time(residual: np.ndarray) -> float:
@@ -68,9 +77,11 @@ def autocorrelation_time(residual: np.ndarray) -> float:
     tau = 2.0 * total - 1.0
     negative = np.flatnonzero(acf <= 0)
     first_zero = int(negative[0]) if negative.size else n
-    if float(np.min(acf[: min(n, 3 * first_zero + 1)])) > OSCILLATION:
+    if float(np.min(acf[: min(n, 3 * first_zero + 1)])) > min(OSCILLATION, -3.0 / math.sqrt(n)):
         rho1 = float(acf[1])
         r = min(max(rho1 + (1.0 + 3.0 * rho1) / n, 0.0), 0.999)
+        if r > 1.0 / math.sqrt(n):  # correlated beyond a standard error: credit what it could be
+            r = min(r + CONFIDENCE_Z * math.sqrt((1.0 - r * r) / n), 0.999)
         tau = max(tau, (1.0 + r) / (1.0 - r))
     # A record counts as at least two independent values (its level and its trend).
     return min(max(1.0, tau), n / 2.0)
