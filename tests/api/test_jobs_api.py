@@ -51,7 +51,7 @@ def test_changed_hull_geometry_is_not_reused(client, database, stored_hull_id):
         record = session.get(HullRecord, stored_hull_id)
         longer = box_hull(length=12.0)
         from hullab.db.hulls import hull_geometry
-        from hullab.db.jsonsafe import sha256_hex
+        from hullab.contracts.jsonsafe import sha256_hex
         record.geometry = hull_geometry(longer)
         record.content_hash = sha256_hex(record.geometry)
         session.commit()

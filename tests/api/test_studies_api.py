@@ -287,7 +287,7 @@ def test_fanned_out_diagnosis_equals_the_in_process_one(barge_csv):
     same candidates in the same order with the same scores (to 1e-9 relative) and the same
     verdict. Fails if the part summaries lose something rank needs (residual, correlation,
     bounds) or if combine's re-evaluated current fit scores differently from the real fit."""
-    from hullab.db.jsonsafe import to_jsonable
+    from hullab.contracts.jsonsafe import to_jsonable
     from hullab.jobs.kinds.study import (DiagnoseParams, combine_study_diagnose, run_study_diagnose,
                                          run_study_diagnose_part, split_study_diagnose)
     from hullab.workbench.measurements import parse_measurement_csv

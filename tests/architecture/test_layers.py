@@ -37,6 +37,8 @@ def offenders(layer: str, allowed: tuple[str, ...]) -> list[str]:
     bad = []
     for path in sorted((ROOT / layer).rglob("*.py")):
         for line, name in imports_of(path):
+            if name == "hullab":  # the package root: its version only
+                continue
             if not any(name == a or name.startswith(a + ".") for a in allowed):
                 bad.append(f"{path.relative_to(ROOT)}:{line} imports {name}")
     return bad
@@ -46,14 +48,18 @@ def offenders(layer: str, allowed: tuple[str, ...]) -> list[str]:
     ("physics", ("hullab.physics",)),
     ("workbench", ("hullab.workbench", "hullab.physics")),
     ("contracts", ("hullab.contracts", "hullab.physics")),
+    ("db", ("hullab.db", "hullab.contracts", "hullab.physics", "hullab.config")),
     ("jobs", ("hullab.jobs", "hullab.contracts", "hullab.db", "hullab.workbench", "hullab.physics", "hullab.config")),
     ("services", ("hullab.services", "hullab.contracts", "hullab.jobs", "hullab.db", "hullab.workbench",
                   "hullab.physics", "hullab.config")),
+    ("api", ("hullab.api", "hullab.services", "hullab.contracts", "hullab.config")),
 ])
 def test_a_layer_imports_only_the_layers_below_it(layer, allowed):
     """physics is pure numerics; the workbench is an application of the physics only; the
-    contracts turn requests into physics objects and know nothing of the web or the jobs; the job
-    engine and the services (use cases) never import the web layer."""
+    contracts turn requests into physics objects and know nothing of the web or the jobs; the
+    database stores hulls, jobs and studies and knows nothing of the jobs' kinds; the job
+    engine and the services (use cases) never import the web layer; the web layer reaches the
+    jobs, the database, the workbench and the physics only through the services."""
     assert offenders(layer, allowed) == []
 
 

@@ -9,7 +9,7 @@ from fastapi import Depends, Request
 from sqlalchemy.orm import Session
 
 from hullab.config import Settings
-from hullab.db.session import Database
+from hullab.services.runtime import Database
 
 
 def get_settings(request: Request) -> Settings:

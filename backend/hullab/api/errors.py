@@ -14,9 +14,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from hullab.jobs.service import JobInputError, QueueUnavailable
-from hullab.physics.hull.types import HullError
-from hullab.services.errors import ServiceError
+from hullab.services.errors import TRANSLATED, ServiceError, translated
 from hullab.services.studies import RecordCSVError
 
 log = logging.getLogger(__name__)
@@ -77,16 +75,8 @@ async def _on_record_csv_error(_request: Request, exc: RecordCSVError) -> JSONRe
     return JSONResponse(body, status_code=422, media_type=PROBLEM_JSON)
 
 
-async def _on_hull_error(_request: Request, exc: HullError) -> JSONResponse:
-    return field_errors(422, [(exc.location, exc.reason)], "Invalid hull")
-
-
-async def _on_job_input_error(_request: Request, exc: JobInputError) -> JSONResponse:
-    return field_errors(422, exc.errors, exc.title)
-
-
-async def _on_queue_unavailable(_request: Request, _exc: QueueUnavailable) -> JSONResponse:
-    return problem_response(503, "the job queue (broker) is unavailable; try again later")
+async def _on_translated(request: Request, exc: Exception) -> JSONResponse:
+    return await _on_problem(request, translated(exc))
 
 
 async def _on_http_exception(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
@@ -103,9 +93,8 @@ def install_error_handlers(app: FastAPI) -> None:
     app.add_exception_handler(RequestValidationError, _on_validation_error)
     app.add_exception_handler(ServiceError, _on_problem)
     app.add_exception_handler(RecordCSVError, _on_record_csv_error)
-    app.add_exception_handler(HullError, _on_hull_error)
-    app.add_exception_handler(JobInputError, _on_job_input_error)
-    app.add_exception_handler(QueueUnavailable, _on_queue_unavailable)
+    for error_type in TRANSLATED:
+        app.add_exception_handler(error_type, _on_translated)
     app.add_exception_handler(StarletteHTTPException, _on_http_exception)
     app.add_exception_handler(Exception, _on_unexpected)
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import importlib.resources
-import logging
 from collections.abc import Callable
 
 from fastapi import APIRouter, FastAPI
@@ -12,11 +11,9 @@ from fastapi.responses import FileResponse
 from fastapi.staticfiles import StaticFiles
 
 import hullab
-from hullab.services import demo_studies
 from hullab.config import Settings
-from hullab.db.hulls import seed_demo_hulls_once
-from hullab.db.session import Database
-from hullab.jobs.registry import load_kinds
+from hullab.services import jobs as job_service
+from hullab.services.runtime import job_sender, prepare_database, seed_demo_studies
 
 from .docs import install_docs, publish_result_models
 from .errors import PROBLEM_RESPONSES, install_error_handlers
@@ -24,7 +21,6 @@ from .responses import SafeJSONResponse
 from .routes import demo_studies as demo_studies_routes
 from .routes import effects, health, hulls, jobs, studies, tank, waves
 
-log = logging.getLogger(__name__)
 
 API_PREFIX = "/api/v1"
 
@@ -34,45 +30,16 @@ def plotly_js_path():
     return importlib.resources.files("plotly") / "package_data" / "plotly.min.js"
 
 
-def prepare_database(settings: Settings) -> Database:
-    """Create the data dir, bring the schema to head, seed demo hulls on first use."""
-    if settings.database_url.startswith("sqlite"):
-        settings.ensure_data_dir()
-    database = Database(settings.database_url)
-    database.init_schema()
-    if settings.seed_demo_hulls:
-        with database.session() as session:
-            seeded = seed_demo_hulls_once(session)
-        if seeded:
-            log.info("seeded %d demo hulls", seeded)
-    return database
-
-
-def seed_demo_studies(database: Database, enqueue: Callable[[str], object]) -> None:
-    """The demo validation studies on first use (their iteration-0 jobs queued)."""
-    with database.session() as session:
-        seeded = demo_studies.seed_demo_studies_once(session, enqueue)
-    if seeded:
-        log.info("seeded %d demo studies", seeded)
-
-
 def create_app(settings: Settings | None = None,
                enqueue: Callable[[str], object] | None = None) -> FastAPI:
     """Build the app. ``enqueue(job_id)`` publishes a job; by default to ``settings.broker_url``."""
     settings = settings or Settings()
-    kinds = load_kinds()
     app = FastAPI(title="hullab", version=hullab.__version__, responses=PROBLEM_RESPONSES,
                   default_response_class=SafeJSONResponse, docs_url=None, redoc_url=None)
     app.state.settings = settings
     app.state.database = prepare_database(settings)
     if enqueue is None:
-        from hullab.jobs.queue import create_sender, enqueue_job
-
-        sender = create_sender(settings)
-        app.state.celery_sender = sender
-
-        def enqueue(job_id: str) -> object:
-            return enqueue_job(sender, job_id)
+        app.state.celery_sender, enqueue = job_sender(settings)
 
     app.state.enqueue = enqueue
     if settings.seed_demo_hulls:  # after the demo hulls, once the jobs can be enqueued
@@ -85,7 +52,7 @@ def create_app(settings: Settings | None = None,
         api.include_router(module.router)
     app.include_router(api)
     install_docs(app)
-    publish_result_models(app, [k.result_model for k in kinds.values() if k.result_model is not None])
+    publish_result_models(app, job_service.result_models())
 
     @app.get("/static/plotly.min.js", include_in_schema=False)
     def plotly_js() -> FileResponse:

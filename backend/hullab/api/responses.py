@@ -7,7 +7,7 @@ from typing import Any
 
 from fastapi.responses import JSONResponse
 
-from hullab.db.jsonsafe import to_jsonable
+from hullab.contracts.jsonsafe import to_jsonable
 
 
 class SafeJSONResponse(JSONResponse):

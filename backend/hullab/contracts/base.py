@@ -5,6 +5,9 @@ from __future__ import annotations
 from pydantic import ConfigDict
 from pydantic_core import PydanticCustomError, ValidationError
 
+#: The largest id the database's integer keys hold; a larger one is a 404 or a 422, never a 500.
+MAX_ID = 2**63 - 1
+
 #: Unknown fields and NaN/inf are refused (422 naming the field), for every kind.
 STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
 

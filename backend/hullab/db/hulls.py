@@ -9,7 +9,7 @@ from sqlalchemy.orm import Session
 from hullab.physics.hull.library import demo_hulls
 from hullab.physics.hull.types import Hull, HullError
 
-from .jsonsafe import sha256_hex, to_jsonable
+from ..contracts.jsonsafe import sha256_hex, to_jsonable
 from .models import AppMeta, HullRecord
 
 

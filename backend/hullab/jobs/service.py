@@ -29,7 +29,7 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from hullab.db.base import utcnow
 from hullab.db.hulls import hull_from_record
-from hullab.db.jsonsafe import sha256_hex, to_jsonable
+from hullab.contracts.jsonsafe import sha256_hex, to_jsonable
 from hullab.db.models import HullRecord, Job, JobPart, JobStatus, PartStatus, as_utc
 from hullab.physics.hull.types import Hull
 

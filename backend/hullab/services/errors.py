@@ -5,6 +5,9 @@ from __future__ import annotations
 
 from http import HTTPStatus
 
+from hullab.jobs.service import JobInputError, QueueUnavailable
+from hullab.physics.hull.types import HullError
+
 
 class ServiceError(Exception):
     def __init__(self, status: int, detail: str, *, title: str | None = None,
@@ -20,3 +23,19 @@ class ServiceError(Exception):
 def invalid(errors: list[tuple[str, str]], title: str = "Invalid request") -> ServiceError:
     """A 422 listing every ``(location, reason)``."""
     return ServiceError(422, "; ".join(f"{loc}: {msg}" for loc, msg in errors), title=title, errors=errors)
+
+
+#: The lower layers' refusals that reach the API as they are; :func:`translated` maps each.
+TRANSLATED = (JobInputError, QueueUnavailable, HullError)
+
+
+def translated(exc: Exception) -> ServiceError:
+    """A job request refused (422 naming ``params.<field>``), a hull refused (422 naming its
+    location), the broker unavailable (503)."""
+    if isinstance(exc, JobInputError):
+        return invalid(exc.errors, exc.title)
+    if isinstance(exc, HullError):
+        return invalid([(exc.location, exc.reason)], "Invalid hull")
+    if isinstance(exc, QueueUnavailable):
+        return ServiceError(503, "the job queue (broker) is unavailable; try again later")
+    raise TypeError(f"no translation for {type(exc).__name__}")

@@ -17,7 +17,7 @@ from sqlalchemy.orm import Session
 
 from hullab.db import studies as store
 from hullab.db.hulls import hull_from_record
-from hullab.db.models import HullRecord, Job, JobStatus, Study, StudyDiagnosis
+from hullab.db.models import Job, JobStatus, Study, StudyDiagnosis
 from hullab.jobs import service
 from hullab.jobs.kinds.study import check_study
 from hullab.jobs.service import JobInputError
@@ -26,8 +26,9 @@ from hullab.workbench.conditions import ConditionsError, validate_conditions
 from hullab.workbench.measurements import MeasurementCSVError, parse_measurement_csv
 
 from .errors import ServiceError, invalid
+from . import study_views
+from .hulls import get_record
 
-MAX_ID = 2**63 - 1
 CSV_FIELD = "measurements_csv"
 Enqueue = Callable[[str], object]
 
@@ -59,7 +60,7 @@ def _check_setup(session, params: dict, rename: dict[str, str] | None = None) ->
         validated = service.validate_params(kind, params)
     except JobInputError as exc:
         raise _renamed(exc.errors, rename) from None
-    hull = hull_from_record(get_hull(session, validated.hull_id))
+    hull = hull_from_record(get_record(session, validated.hull_id, "hull_id"))
     problems = check_study(validated, {validated.hull_id: hull})
     if problems:
         raise _renamed(problems, rename)
@@ -84,12 +85,14 @@ def get_study(session, study_id: int) -> Study:
     return study
 
 
-def get_hull(session, hull_id: int) -> HullRecord:
-    record = session.get(HullRecord, hull_id) if 1 <= hull_id <= MAX_ID else None
-    if record is None:
-        raise ServiceError(404, f"hull_id: hull {hull_id} does not exist", title="Hull not found",
-                      errors=[("hull_id", f"hull {hull_id} does not exist")])
-    return record
+def view(session, study_id: int, with_measurement: bool = True) -> dict:
+    return study_views.study_view(session, get_study(session, study_id), with_measurement=with_measurement)
+
+
+def list_summaries(session, kind: str | None, limit: int) -> dict:
+    """Studies, newest first (of one kind if given), each with its latest iteration's status and RMSE."""
+    rows = [s for s in store.list_studies(session, limit) if kind is None or s.kind == kind]
+    return {"studies": [study_views.study_summary(session, s) for s in rows]}
 
 
 def checked_conditions(kind: str, conditions: Any, synth: bool = False) -> dict:
@@ -117,7 +120,7 @@ def create_study(session: Session, enqueue: Enqueue, *, hull_id: int, kind: str,
                  records: list[tuple[str, Any, Any, str]], multi: bool, name: str | None) -> dict:
     """A study from ``records`` [(label, conditions, CSV text or bytes, the CSV's field)]; one
     record unless ``multi``. Returns the study view with the ``job_id`` computing iteration 0."""
-    hull = get_hull(session, hull_id)
+    hull = get_record(session, hull_id, "hull_id")
     parsed = []
     for i, (label, conditions, text, field) in enumerate(records):
         prefix = f"records.{i}." if multi else ""
@@ -145,7 +148,7 @@ def create_study(session: Session, enqueue: Enqueue, *, hull_id: int, kind: str,
                                measurement=data_params.get("measurement", {}),
                                records=data_params.get("records"), job_id=submission.job.id)
     session.commit()
-    return {**store.study_view(session, study, with_measurement=False), "job_id": submission.job.id}
+    return {**study_views.study_view(session, study, with_measurement=False), "job_id": submission.job.id}
 
 
 def delete_study(session: Session, study_id: int) -> None:
@@ -266,6 +269,6 @@ def undo_iteration(session: Session, study_id: int, index: int) -> None:
 
 def synthesize(session: Session, request: dict, enqueue: Enqueue):
     """Queue a synthetic measurement (the ``synth`` kind) after checking the hull and conditions."""
-    get_hull(session, request["hull_id"])
+    get_record(session, request["hull_id"], "hull_id")
     checked_conditions(request["kind"], request["conditions"], synth=True)
     return _submit(session, "synth", request, enqueue)

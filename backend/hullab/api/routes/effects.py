@@ -6,7 +6,8 @@ from typing import Literal
 
 from fastapi import APIRouter
 
-from hullab.workbench.catalog import EFFECTS, KINDS
+from hullab.services import catalog
+from hullab.services.catalog import KINDS
 
 router = APIRouter(tags=["validation"])
 
@@ -18,5 +19,4 @@ def list_effects(kind: MeasurementKind | None = None) -> dict:
     """Every catalog effect (id, title, physics, residual signature, reference, parameters with
     units and bounds, kinds it applies to, what separates it from look-alikes), in catalog
     order; ``kind`` keeps those that apply to one measurement kind."""
-    effects = [e.to_dict() for e in EFFECTS.values() if kind is None or kind in e.kinds]
-    return {"kind": kind, "kinds": list(KINDS), "effects": effects}
+    return catalog.effects(kind)

@@ -2,44 +2,20 @@
 
 from __future__ import annotations
 
-import logging
-from datetime import timedelta
-
 from fastapi import APIRouter, Response
-from sqlalchemy import func, select, text
 
-from hullab.db.base import utcnow
-from hullab.db.models import WorkerHeartbeat, as_utc
+from hullab.services import health as service
 
 from ..deps import DatabaseDep
 
-log = logging.getLogger(__name__)
 router = APIRouter(tags=["health"])
-
-#: Three missed beats (at 5 s) and the worker counts as gone.
-WORKER_STALE_AFTER = timedelta(seconds=15)
 
 
 @router.get("/health", responses={503: {"description": "database or worker not ready"}})
 def health(database: DatabaseDep, response: Response) -> dict:
     """``status`` is ``ok`` (200) when the database answers and a worker beat within the last
     15 s; otherwise ``degraded`` with 503, so ``curl -f`` and load balancers wait for both."""
-    try:
-        with database.session() as session:
-            session.execute(text("SELECT 1"))
-            last_beat = as_utc(session.scalar(select(func.max(WorkerHeartbeat.last_seen))))
-        database_state = "ok"
-    except Exception:
-        log.warning("health: database check failed", exc_info=True)
-        database_state, last_beat = "unavailable", None
-    worker_state = ("ok" if last_beat is not None and utcnow() - last_beat < WORKER_STALE_AFTER
-                    else "unavailable")
-    ready = database_state == worker_state == "ok"
-    if not ready:
+    out = service.status(database)
+    if out["status"] != "ok":
         response.status_code = 503
-    return {
-        "status": "ok" if ready else "degraded",
-        "database": database_state,
-        "worker": worker_state,
-        "worker_last_seen": last_beat.isoformat() if last_beat else None,
-    }
+    return out

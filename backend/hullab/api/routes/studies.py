@@ -13,14 +13,11 @@ from fastapi.concurrency import run_in_threadpool
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from starlette.datastructures import UploadFile
 
-from hullab.db import studies as store
-from hullab.jobs.kinds.study import MAX_RECORDS
-from hullab.services import studies
+from hullab.contracts.base import MAX_ID
+from hullab.services import catalog, studies
+from hullab.services.catalog import EFFECT_COUNT, KINDS, MAX_RECORDS
 from hullab.services.errors import invalid
-from hullab.services.studies import CSV_FIELD, MAX_ID
-from hullab.workbench.catalog import EFFECTS, KINDS
-from hullab.workbench.conditions import describe
-from hullab.workbench.measurements import describe_columns
+from hullab.services.studies import CSV_FIELD
 
 from ..deps import DatabaseDep, SessionDep, SettingsDep
 from ..docs import inline_schema
@@ -48,11 +45,7 @@ def _pydantic_errors(exc: ValidationError) -> Problem:
 def study_conditions() -> dict:
     """Per measurement kind: whether its model exists, the condition keys it reads (type, unit,
     limits, meaning), the synthetic generator's extra keys, and the measurement CSV columns."""
-    doc = describe()
-    columns = describe_columns()
-    for kind, entry in doc["kinds"].items():
-        entry["measurement_columns"] = columns[kind]
-    return doc
+    return catalog.conditions()
 
 
 # ---- create ------------------------------------------------------------------------------------
@@ -212,8 +205,7 @@ async def create_study(request: Request, settings: SettingsDep, database: Databa
 def list_studies(session: SessionDep, kind: MeasurementKind | None = None,
                  limit: Annotated[int, Query(ge=1, le=1000)] = 200) -> dict:
     """Studies, newest first, each with its latest iteration's status and RMSE."""
-    rows = [s for s in store.list_studies(session, limit) if kind is None or s.kind == kind]
-    return {"studies": [store.study_summary(session, s) for s in rows]}
+    return studies.list_summaries(session, kind, limit)
 
 
 @router.get("/studies/{study_id}")
@@ -222,7 +214,7 @@ def get_study(study_id: StudyId, session: SessionDep,
     """The study with every iteration (``index``, ``effects``, ``status``, ``parameters``,
     ``metrics``, ``regimes``, ``curves``...) and every diagnosis (``iteration_index``, ``status``,
     ``result``), each read from its job."""
-    return store.study_view(session, studies.get_study(session, study_id), with_measurement=measurement)
+    return studies.view(session, study_id, with_measurement=measurement)
 
 
 @router.delete("/studies/{study_id}", status_code=204)
@@ -248,8 +240,8 @@ def diagnose_study(study_id: StudyId, request: Request, session: SessionDep) -> 
 class IterationRequest(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    add: list[str] = Field(default_factory=list, max_length=len(EFFECTS), description="effect ids to add")
-    remove: list[str] = Field(default_factory=list, max_length=len(EFFECTS), description="effect ids to remove")
+    add: list[str] = Field(default_factory=list, max_length=EFFECT_COUNT, description="effect ids to add")
+    remove: list[str] = Field(default_factory=list, max_length=EFFECT_COUNT, description="effect ids to remove")
 
 
 @router.post("/studies/{study_id}/iterations", status_code=202)

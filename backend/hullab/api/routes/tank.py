@@ -13,13 +13,11 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-import numpy as np
 from fastapi import APIRouter, Request
 from fastapi.concurrency import run_in_threadpool
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from hullab.workbench.measurements import MeasurementCSVError
-from hullab.workbench.regular_waves import MOTION_COLUMNS, RunError, analyse_run, parse_run, rao_csv
+from hullab.services import tank
 
 from ..deps import SettingsDep
 from ..errors import PROBLEM_JSON, Problem
@@ -29,13 +27,6 @@ from ..uploads import parse_json_object, read_body
 router = APIRouter(tags=["validation"])
 
 MAX_RUNS = 60
-#: Samples over all runs of one request. The analysis answers at once (the dashboard repeats it as a
-#: window is dragged): ~0.2 s for 10 runs x 6 000 samples, ~3 s at this bound (2-core machine).
-MAX_TOTAL_SAMPLES = 500_000
-#: Points per plotted curve of a run (the analysis uses every sample).
-CURVE_POINTS = 1500
-
-
 class RunRequest(BaseModel):
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
@@ -69,26 +60,6 @@ def _invalid(errors: list[dict]) -> SafeJSONResponse:
     return SafeJSONResponse(body, status_code=422, media_type=PROBLEM_JSON)
 
 
-def _thin(n: int) -> np.ndarray:
-    return np.unique(np.linspace(0, n - 1, min(n, CURVE_POINTS)).round().astype(int))
-
-
-def _curves(run, point) -> dict:
-    """Thinned time series and the fitted first harmonics (inside the window only)."""
-    t = run.time_s
-    idx = _thin(t.size)
-    ts = t[idx]
-    inside = (ts >= point.window_s[0]) & (ts <= point.window_s[1])
-
-    def fitted(h, y):
-        coef_mean = float(np.mean(y[(t >= point.window_s[0]) & (t <= point.window_s[1])]))
-        values = coef_mean + h.amplitude * np.cos(h.omega_radps * ts - h.phase_rad)
-        return [float(v) if ok else None for v, ok in zip(values, inside)]
-
-    return {"time_s": ts.tolist(), "wave_m": run.wave_m[idx].tolist(), "motion": run.motion[idx].tolist(),
-            "wave_fit": fitted(point.wave, run.wave_m), "motion_fit": fitted(point.motion, run.motion)}
-
-
 @router.post("/tank/regular-waves")
 async def regular_waves(request: Request, settings: SettingsDep) -> dict:
     """Regular-wave runs (time series of the wave probe and the motion) -> RAO points by a
@@ -112,36 +83,7 @@ async def regular_waves(request: Request, settings: SettingsDep) -> dict:
     if repeated:
         return _invalid(repeated)
 
-    def analyse() -> dict | SafeJSONResponse:
-        points, curves, total = [], [], 0
-        for i, (r, label) in enumerate(zip(req.runs, labels)):
-            try:
-                run = parse_run(req.mode, label, r.csv)
-            except MeasurementCSVError as exc:
-                return _invalid([{"loc": f"runs.{i}.csv", "msg": f"{exc.location}: {exc.message}", "line": exc.line,
-                                  "column": exc.column, "run": label}])
-            total += run.time_s.size
-            if total > MAX_TOTAL_SAMPLES:
-                return _invalid([{"loc": f"runs.{i}.csv", "msg": f"the runs hold more than {MAX_TOTAL_SAMPLES} samples "
-                                  "in all; thin them or send fewer runs at a time", "run": label}])
-            run.window_s = tuple(r.window_s) if r.window_s else None
-            run.omega_radps = r.omega_radps
-            try:
-                with np.errstate(all="ignore"):
-                    point = analyse_run(run, req.mode, speed_mps=req.speed_mps, heading_deg=heading,
-                                        probe=req.probe, loc=f"runs.{i}")
-            except RunError as exc:
-                return _invalid([{"loc": exc.loc, "msg": exc.reason, "run": label}])
-            points.append(point)
-            if req.curves:
-                curves.append(_curves(run, point))
-        out = {"mode": req.mode, "motion_column": MOTION_COLUMNS[req.mode], "speed_mps": req.speed_mps,
-               "heading_deg": heading, "probe": req.probe,
-               "rao_unit": "m/m" if req.mode == "heave" else "rad per rad of wave slope (k zeta_a)",
-               "points": [p.to_dict() for p in points], "measurements_csv": rao_csv(points),
-               "warnings": [w for p in points for w in p.warnings]}
-        if req.curves:
-            out["curves"] = curves
-        return out
-
-    return await run_in_threadpool(analyse)
+    try:
+        return await run_in_threadpool(tank.analyse, req, heading, labels)
+    except tank.RunsRefused as exc:
+        return _invalid(exc.entries)

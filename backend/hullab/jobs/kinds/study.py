@@ -37,7 +37,8 @@ from typing import Any, Literal
 import numpy as np
 from pydantic import BaseModel, Field, model_validator
 
-from hullab.db.jsonsafe import sha256_hex
+from hullab.contracts.base import MAX_ID
+from hullab.contracts.jsonsafe import sha256_hex
 from hullab.workbench.catalog import EFFECTS, KINDS, get_effect
 from hullab.workbench.conditions import ConditionsError, validate_conditions
 from hullab.workbench.fitting import PENALTY, FitResult, information_criteria, parameters_for
@@ -97,7 +98,7 @@ class StudyJobParams(BaseModel):
 
     model_config = STRICT
 
-    hull_id: int = Field(ge=1, le=2**63 - 1, description="stored hull")
+    hull_id: int = Field(ge=1, le=MAX_ID, description="stored hull")
     kind: Kind = Field(description="measurement kind")
     conditions: dict[str, Any] | None = Field(None, description="GET /api/v1/studies/conditions documents the keys")
     measurement: dict[str, list[float]] | None = Field(
@@ -181,7 +182,7 @@ class DiagnoseParams(StudyJobParams):
 class SynthParams(BaseModel):
     model_config = STRICT
 
-    hull_id: int = Field(ge=1, le=2**63 - 1, description="stored hull")
+    hull_id: int = Field(ge=1, le=MAX_ID, description="stored hull")
     kind: Kind = Field(description="measurement kind")
     conditions: dict[str, Any] = Field(description="study conditions plus the truth simulator's own keys")
     hidden: dict[str, dict[str, float]] = Field(default_factory=dict, description="{effect id: {parameter: value}}")

@@ -1,0 +1,205 @@
+"""The hull library as use cases: create (an upload or a generator), list, show, delete, and the
+synchronous hydrostatics queries. The routes of :mod:`hullab.api.routes.hulls` parse the request
+and call these; every refusal is a :class:`.errors.ServiceError` naming the field.
+"""
+
+from __future__ import annotations
+
+import logging
+from typing import Any
+
+from pydantic import ValidationError
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from hullab.contracts.base import MAX_ID
+from hullab.contracts.hulls import GenerateHullRequest
+from hullab.contracts.jsonsafe import to_jsonable
+from hullab.db.hulls import add_hull, hull_from_record
+from hullab.db.models import HullRecord, as_utc
+from hullab.db.session import Database
+from hullab.jobs.registry import columns_to_csv
+from hullab.physics.constants import WATER_DENSITY
+from hullab.physics.equilibrium import equilibrium_hydrostatics
+from hullab.physics.errors import location_of
+from hullab.physics.hull.generators import GENERATORS, generate
+from hullab.physics.hull.readers import read_hull
+from hullab.physics.hull.types import Hull
+from hullab.physics.hydrostatics import hydrostatic_table, hydrostatics
+from hullab.physics.loading import Loading
+from hullab.physics.seakeeping.design_sea import design_sea
+
+from .errors import ServiceError, invalid
+
+log = logging.getLogger(__name__)
+
+UPLOAD_FORMATS = ("offsets_csv", "json", "stl")
+UPLOAD_UNITS = ("m", "cm", "mm")
+MAX_NAME_CHARS = 200
+
+
+def _refused(exc: ValueError, default_loc: str) -> ServiceError:
+    """The error's own location (an ``InputError``'s, a ``HullError`` among them), else ``default_loc``."""
+    return invalid([location_of(exc, default_loc)])
+
+
+def get_record(session: Session, hull_id: int, field: str | None = None) -> HullRecord:
+    """The stored hull, else a 404 (naming ``field`` of the request body when the id came in one)."""
+    record = session.get(HullRecord, hull_id) if 1 <= hull_id <= MAX_ID else None
+    if record is None:
+        reason = f"hull {hull_id} does not exist"
+        raise ServiceError(404, f"{field}: {reason}" if field else reason, title="Hull not found",
+                           errors=[(field or "hull_id", reason)])
+    return record
+
+
+def get_hull(session: Session, hull_id: int) -> Hull:
+    return hull_from_record(get_record(session, hull_id))
+
+
+def _particulars(hull: Hull) -> dict[str, Any]:
+    particulars: dict[str, Any] = {"length_m": hull.length, "breadth_m": 2.0 * hull.max_half_breadth,
+                                   "depth_m": hull.depth, "n_stations": len(hull.sections)}
+    if "draft_m" in hull.metadata:
+        particulars["draft_m"] = hull.metadata["draft_m"]
+    return particulars
+
+
+def summary(record: HullRecord, hull: Hull | None = None) -> dict[str, Any]:
+    hull = hull or hull_from_record(record)
+    return {"id": record.id, "name": record.name, "source": record.source, "particulars": _particulars(hull),
+            "metadata": hull.metadata, "created_at": as_utc(record.created_at)}
+
+
+# ---- creating ------------------------------------------------------------------------------------
+
+def generated(body: dict) -> tuple[Hull, str]:
+    """A hull from a generator request (JSON), and its source tag."""
+    try:
+        request = GenerateHullRequest.model_validate(body)
+    except ValidationError as exc:
+        raise invalid([(".".join(map(str, e["loc"])) or "body", e["msg"]) for e in exc.errors()]) from None
+    if request.generator not in GENERATORS:
+        raise invalid([("generator", f"unknown generator {request.generator!r}; "
+                                     f"valid generators: {', '.join(sorted(GENERATORS))}")])
+    try:
+        hull = generate(request.generator, request.parameters, request.name)
+    except ValueError as exc:
+        raise _refused(exc, "parameters") from None
+    except TypeError as exc:
+        raise invalid([("parameters", str(exc))]) from None
+    return hull, f"generator:{request.generator}"
+
+
+def uploaded(data: bytes, fmt: str, name: str, units: str, half_hull: bool) -> tuple[Hull, str]:
+    """A hull read from uploaded bytes, and its source tag."""
+    if fmt not in UPLOAD_FORMATS:
+        raise invalid([("format", f"must be one of {', '.join(UPLOAD_FORMATS)}, got {fmt!r}")])
+    if units not in UPLOAD_UNITS:
+        raise invalid([("units", f"must be one of {', '.join(UPLOAD_UNITS)}, got {units!r}")])
+    if len(name) > MAX_NAME_CHARS:
+        raise invalid([("name", f"at most {MAX_NAME_CHARS} characters")])
+    if not data:
+        raise invalid([("file", "is empty")])
+    try:
+        return read_hull(data, fmt, name, units=units, half_hull=half_hull), f"upload:{fmt}"
+    except ValueError as exc:  # HullError included; UnicodeDecodeError too
+        raise _refused(exc, "file") from None
+    except Exception:
+        # Untrusted bytes can upset a third-party parser in many ways: still the file's fault.
+        log.warning("reader %s failed on an upload", fmt, exc_info=True)
+        raise invalid([("file", f"could not be read as {fmt}")]) from None
+
+
+def store(database: Database, hull: Hull, source: str) -> dict:
+    with database.session() as session:
+        record = add_hull(session, hull, source)
+        session.commit()
+        return summary(record, hull)
+
+
+# ---- reading and deleting ------------------------------------------------------------------------
+
+def list_all(session: Session) -> dict:
+    return {"hulls": [summary(r) for r in session.scalars(select(HullRecord).order_by(HullRecord.id))]}
+
+
+def detail(session: Session, hull_id: int) -> dict:
+    """Summary, sections, defaults scaled to the hull, and hydrostatics at its own draft if its
+    metadata has one."""
+    record = get_record(session, hull_id)
+    hull = hull_from_record(record)
+    out = summary(record, hull)
+    out["sections"] = [{"x_m": s.x, "y_m": s.y.tolist(), "z_m": s.z.tolist()} for s in hull.sections]
+    out["defaults"] = {"sea": design_sea(hull.length)}  # for the forms: scaled to this hull
+    out["hydrostatics"] = None
+    draft_m = hull.metadata.get("draft_m")
+    if isinstance(draft_m, (int, float)) and draft_m > 0:
+        try:
+            out["hydrostatics"] = _at_draft(hull, float(draft_m), 0.0, hull.metadata.get("KG_m"), "sea")
+        except ServiceError as problem:  # the hull itself is still worth showing
+            out["hydrostatics_error"] = problem.detail
+    return out
+
+
+def delete(session: Session, hull_id: int) -> None:
+    session.delete(get_record(session, hull_id))
+    session.commit()
+
+
+# ---- hydrostatics --------------------------------------------------------------------------------
+
+def _at_draft(hull: Hull, draft_m: float, trim_deg: float, KG_m: float | None, water: str) -> dict[str, Any]:
+    try:
+        result = hydrostatics(hull, draft_m, trim_deg, KG_m=KG_m, rho=WATER_DENSITY[water])
+    except ValueError as exc:
+        raise _refused(exc, "draft_m") from None
+    return to_jsonable(result.to_dict())
+
+
+def hydrostatics_query(session: Session, hull_id: int, *, draft_m: float | None, trim_deg: float,
+                       KG_m: float | None, water: str, displacement_kg: float | None,
+                       LCG_m: float | None) -> dict:
+    """At ``draft_m`` and ``trim_deg``; or floating freely at ``displacement_kg`` with ``LCG_m``
+    (omitted: even keel), draft and trim then solved."""
+    hull = get_hull(session, hull_id)
+    if (draft_m is None) == (displacement_kg is None):
+        raise invalid([("draft_m", "give exactly one of draft_m and displacement_kg")])
+    if displacement_kg is None:
+        return {"hull_id": hull_id, "draft_m": draft_m, "trim_deg": trim_deg, "KG_m": KG_m,
+                "water": water, **_at_draft(hull, draft_m, trim_deg, KG_m, water)}
+    try:
+        loading = Loading(KG_m=0.0 if KG_m is None else KG_m, displacement_kg=displacement_kg,
+                          LCG_m=LCG_m, water=water)
+        hs, cond = equilibrium_hydrostatics(hull, loading)
+    except ValueError as exc:
+        raise _refused(exc, "displacement_kg") from None
+    if KG_m is None:  # G's height only nudged the balance; report no GM rather than a guess
+        hs = hydrostatics(hull, cond.draft_m, cond.trim_deg, rho=WATER_DENSITY[water])
+    return {"hull_id": hull_id, "water": water, "displacement_kg_requested": displacement_kg,
+            "LCG_m": float(cond.g[0]), **to_jsonable(hs.to_dict())}
+
+
+def hydrostatics_columns(session: Session, hull_id: int, *, draft_min_m: float, draft_max_m: float, n: int,
+                         trim_deg: float, KG_m: float | None, water: str) -> dict[str, list]:
+    """Hydrostatics at ``n`` evenly spaced drafts, as columns."""
+    if not draft_max_m > draft_min_m:
+        raise invalid([("draft_max_m", "must be greater than draft_min_m")])
+    hull = get_hull(session, hull_id)
+    drafts = [draft_min_m + (draft_max_m - draft_min_m) * i / (n - 1) for i in range(n)]
+    try:
+        rows = hydrostatic_table(hull, drafts, trim_deg, KG_m=KG_m, rho=WATER_DENSITY[water])
+    except ValueError as exc:
+        raise _refused(exc, "draft_max_m") from None
+    dicts = [to_jsonable(row.to_dict()) for row in rows]
+    names = [k for k, v in dicts[0].items() if v is None or isinstance(v, (int, float))] if dicts else []
+    return {"draft_m": drafts} | {k: [d.get(k) for d in dicts] for k in names if k != "draft_m"}
+
+
+def as_csv(columns: dict[str, list]) -> str:
+    return columns_to_csv(columns)
+
+
+def generators() -> dict:
+    """The parametric hull generators and their parameters (names, units, defaults, bounds)."""
+    return {"generators": [{"kind": kind, **to_jsonable(spec)} for kind, spec in GENERATORS.items()]}

@@ -1,0 +1,72 @@
+"""Jobs as use cases: submit (or reuse the stored identical one), read, list, results as JSON or
+CSV, and the registered kinds with their params and result schemas."""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+from sqlalchemy.orm import Session
+
+from hullab.db.models import Job, JobStatus, as_utc
+from hullab.jobs import service
+from hullab.jobs.registry import load_kinds, result_to_csv
+
+from .errors import ServiceError
+
+
+def view(job: Job, *, with_result: bool = True) -> dict[str, Any]:
+    out = {
+        "job_id": job.id, "kind": job.kind, "status": job.status, "progress": job.progress,
+        "message": job.message, "params": job.params, "error": job.error,
+        "created_at": as_utc(job.created_at), "started_at": as_utc(job.started_at),
+        "finished_at": as_utc(job.finished_at),
+        # fanned-out jobs (e.g. susceptibility_map): Celery sub-tasks done / total, else null
+        "parts": {"done": job.parts_done, "total": job.parts_total} if job.parts_total else None,
+    }
+    if with_result:
+        out["result"] = job.result
+    return out
+
+
+def get(session: Session, job_id: str) -> Job:
+    job = service.get_job(session, job_id)
+    if job is None:
+        raise ServiceError(404, f"job {job_id} does not exist", title="Job not found")
+    return job
+
+
+def succeeded(session: Session, job_id: str) -> Job:
+    job = get(session, job_id)
+    if job.status != JobStatus.succeeded.value:
+        raise ServiceError(409, f"job {job_id} is {job.status}; its result exists only once it succeeded",
+                           title="Result not available")
+    return job
+
+
+def submit(session: Session, kind: str, params: dict, enqueue: Callable[[str], object]) -> dict:
+    """Queue a job, or return the stored identical one (``reused``: true) without recomputing."""
+    submission = service.submit(session, kind, params, enqueue)
+    return {"job_id": submission.job.id, "status": submission.job.status, "reused": submission.reused}
+
+
+def list_recent(session: Session, kind: str | None, limit: int) -> dict:
+    return {"jobs": [view(j, with_result=False) for j in service.list_jobs(session, kind, limit)]}
+
+
+def result_csv(job: Job) -> str:
+    return result_to_csv(job.kind, job.result or {})
+
+
+def kinds() -> dict:
+    """Registered job kinds with the JSON Schema of their params and of their result."""
+    return {"kinds": [
+        {"name": k.name, "title": k.title, "params_schema": k.params_model.model_json_schema(),
+         "result_schema": k.result_model.model_json_schema() if k.result_model is not None else None,
+         "result_model": k.result_model.__name__ if k.result_model is not None else None}
+        for k in sorted(load_kinds().values(), key=lambda k: k.name)
+    ]}
+
+
+def result_models() -> list:
+    """Every kind's result model (for the OpenAPI document)."""
+    return [k.result_model for k in load_kinds().values() if k.result_model is not None]
