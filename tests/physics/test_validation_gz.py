@@ -313,13 +313,14 @@ def test_one_diagnosis_costs_a_bounded_number_of_curves(monkeypatch):
     at most 150 GZ curves (tabulated families, nodes shared between the start search and the
     fits): about 3 s at gz_curve's 20 ms."""
     calls = []
-    real = gz_kind.gz_curve
+    real = gz_kind.families.gz_curve
 
     def counted(*a, **k):
         calls.append(1)
         return real(*a, **k)
 
-    monkeypatch.setattr(gz_kind, "gz_curve", counted)
+    for module in (gz_kind.families, gz_kind.model):  # every place the kind model draws a curve
+        monkeypatch.setattr(module, "gz_curve", counted)
     m, _ = _measure("ship", SHIP, {"gz.kg_shift": {"dkg_m": 1.2}}, noise_relative=0.01, seed=1)
     *_, d = _diagnose(_hull("ship"), SHIP, m)
     assert d["candidates"][0]["effect"] == "gz.kg_shift"
