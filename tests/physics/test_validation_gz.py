@@ -6,7 +6,7 @@ the station model describes), rotated as a rigid body, clipped by the free surfa
 or the wave in earth x) and integrated by the divergence theorem, balanced by scipy's
 root/brentq; each hidden effect is formulated on its own (G moved before the balance, the
 mesh held at the running attitude, the wave as the clipping surface). The model
-(kinds/gz.py) is the app's station hydrostatics, stability.gz.gz_curve, read through
+(kinds/gz/) is the app's station hydrostatics, stability.gz.gz_curve, read through
 tabulated curve families. Gaussian noise is added by synthesize().
 
 Criteria (issue 6): the hidden effect ranks first with verdict missing_effect and adding it at

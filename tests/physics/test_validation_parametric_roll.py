@@ -5,7 +5,7 @@ written apart from the diagnosed model (scipy DOP853 in SI units; the linear GM 
 the GZ slope on the wave, not the model's waterplane-inertia GM; 10-crest Fourier series and
 cubic splines, not the model's 16-crest spline or 2-deg RestoringTable; the wave phase from the
 formula, not demodulated from wave_m; a list as a heeling moment) with Gaussian noise on the roll.
-The model (kinds/parametric_roll.py) is a fixed-step RK4 compared through the log-compressed
+The model (kinds/parametric_roll/) is a fixed-step RK4 compared through the log-compressed
 roll envelope, since the phase of parametric roll cannot be reproduced.
 
 Records: the seed 001 containership (design loading, head seas, lambda = L = 275 m, H = 3 m,

@@ -35,7 +35,7 @@ periods), ``sample_dt_s`` (period/30), ``wave_duration_s`` (the whole record),
 ``wave_taper_s`` (two encounter periods), ``max_roll_deg`` (35: the GZ tables of the nonlinear
 restoring reach 20 deg beyond it; a roll leaving them is refused as a capsize).
 
-Independence from the model (kinds/parametric_roll.py): another integrator (adaptive DOP853
+Independence from the model (kinds/parametric_roll/): another integrator (adaptive DOP853
 in SI units vs fixed-step RK4 on normalised coefficients), another hydrostatic route for the
 linear GM variation (GZ slope on the wave vs waterplane inertia), other crest sampling and
 interpolation (10 crests, Fourier series, cubic splines on 1-deg heels vs 16 or 12 crests,
