@@ -1,8 +1,8 @@
 // The roll view's ship card: loading (from the hull's loading conditions) and roll damping.
 
 import { api } from "../../core/api.js";
-import { h, clear, fmt, field, selectField, clearErrors, numVal, inputValue, isNum } from "../../core/ui.js";
-import { displacementUnit, presetsOf } from "../../core/hull.js";
+import { h, clear, fmt, field, clearErrors, inputValue, isNum } from "../../core/ui.js";
+import { loadingCard } from "../../forms/loading.js";
 import { G } from "../../core/units.js";
 import { inp, r3, readNum } from "./common.js";
 
@@ -10,30 +10,15 @@ import { inp, r3, readNum } from "./common.js";
 
 export function buildShip(hull, geo) {
   const { L, B } = geo;
-  const { unit: dispUnit, scale: dispScale } = displacementUnit(L);
-  const presets = presetsOf(hull);
-  const presetF = presets.length ? selectField({
-    label: "Loading condition from the hull's data", name: "preset", id: "rl-preset",
-    options: [["", "— custom —"], ...presets.map((c, i) => [String(i), c.name || `condition ${i + 1}`])], value: "",
-  }) : null;
-  const presetNote = h("div", { class: "hint", id: "rl-preset-note" });
-  if (presetF) presetF.append(presetNote);
-  const ldName = `rl-ld-${Math.random().toString(36).slice(2, 7)}`;
-  const byDraft = h("input", { type: "radio", name: ldName, value: "draft", id: "rl-by-draft", checked: true });
-  const byDisp = h("input", { type: "radio", name: ldName, value: "displacement", id: "rl-by-disp" });
-  const draftF = field({ label: "Draft T", unit: "m", name: "draft_m", id: "rl-draft", field: "params.loading.draft_m|params.ship.loading.draft_m", value: inputValue(geo.T), min: 0 });
-  const dispF = field({ label: "Displacement Δ", unit: dispUnit, name: "displacement", id: "rl-disp", field: "params.loading.displacement_kg|params.ship.loading.displacement_kg", min: 0 });
-  const kgF = field({ label: "KG", unit: "m", name: "KG_m", id: "rl-kg", field: "params.loading.KG_m|params.ship.loading.KG_m", hint: "G above the baseline." });
-  const lcgF = field({ label: "LCG (optional)", unit: "m", name: "LCG_m", id: "rl-lcg", field: "params.loading.LCG_m|params.ship.loading.LCG_m", placeholder: "even keel", hint: "From the hull origin, forward +." });
-  const kxxTyp = isNum(B) ? r3(0.38 * B) : null;
-  const kxxBtn = h("button", { type: "button", class: "btn small ghost typical", id: "rl-kxx-typical", title: "Fill in a rule-of-thumb value", disabled: !isNum(kxxTyp) },
-    isNum(kxxTyp) ? `use 0.38 B = ${fmt(kxxTyp, { sig: 3 })} m` : "0.38 B");
-  const kxxF = field({ label: "kxx roll radius of gyration", unit: "m", name: "kxx_m", id: "rl-kxx", field: "params.loading.kxx_m|params.ship.loading.kxx_m", min: 0 });
-  const kxxNote = h("div", { class: "hint", id: "rl-kxx-note" });
-  kxxF.append(kxxNote, kxxBtn);
-  const kyyF = field({ label: "kyy pitch radius (3-DOF)", unit: "m", name: "kyy_m", id: "rl-kyy", field: "params.loading.kyy_m|params.ship.loading.kyy_m", min: 0, placeholder: isNum(L) ? `e.g. ${fmt(0.25 * L, { sig: 3 })}` : "" });
-  const waterF = selectField({ label: "Water", name: "water", id: "rl-water", field: "params.water|params.loading.water|params.ship.water", options: [["sea", "Sea (1026 kg/m³)"], ["fresh", "Fresh (999 kg/m³)"]], value: "sea" });
   const gmNote = h("div", { class: "rl-gm", id: "rl-gm", "aria-live": "polite" });
+  const card = loadingCard({
+    prefix: "rl", hull, geo, paths: ["params.loading", "params.ship.loading"], waterField: "params.water|params.loading.water|params.ship.water",
+    radii: [
+      { key: "kxx_m", label: "kxx roll radius of gyration", typical: { factor: 0.38, of: "B", why: "rule of thumb 0.38 B (typical 0.35–0.40 B)" }, needed: "needed by every roll analysis" },
+      { key: "kyy_m", label: "kyy pitch radius (3-DOF)", placeholder: isNum(L) ? `e.g. ${fmt(0.25 * L, { sig: 3 })}` : "" },
+    ],
+    prefer: ["KG_m", "kxx_m"], lcgPlaceholder: "even keel", extra: gmNote,
+  });
 
   // Damping.
   const dName = `rl-dmp-${Math.random().toString(36).slice(2, 7)}`;
@@ -62,29 +47,13 @@ export function buildShip(hull, geo) {
   const el = h("section", { class: "card form-card rl-ship", id: "rl-ship", "data-field": "params.hull_id" },
     h("div", { class: "card-head" }, h("div", {}, h("h3", {}, "Ship"), h("div", { class: "sub" }, "Loading and roll damping, shared by every analysis on this page"))),
     h("div", { class: "form compact", id: "rl-ship-form" },
-      h("fieldset", { class: "sub-fieldset", id: "rl-loading", "data-field": "params.loading|params.ship.loading" },
-        h("legend", {}, "Loading"),
-        presetF,
-        h("div", { class: "seg", role: "radiogroup", "aria-label": "Loading given by" },
-          h("label", {}, byDraft, " by draft"), h("label", {}, byDisp, " by displacement")),
-        h("div", { class: "row" }, draftF, dispF, kgF),
-        h("div", { class: "row" }, lcgF, waterF),
-        h("div", { class: "row" }, kxxF, kyyF),
-        gmNote),
+      card.el,
       dampSet,
       h("div", { class: "form-error", role: "alert", hidden: true })));
 
   let gmTimer = null;
   let gmSeq = 0;
   const gmState = { gm: null, omegaDry: null };
-  const syncLoading = () => {
-    draftF.hidden = !byDraft.checked;
-    dispF.hidden = byDraft.checked;
-  };
-  [byDraft, byDisp].forEach((r) => r.addEventListener("change", () => {
-    syncLoading();
-    scheduleGm();
-  }));
   const syncDamping = () => {
     ikedaBox.hidden = !dIkeda.checked;
     givenBox.hidden = dIkeda.checked;
@@ -92,59 +61,6 @@ export function buildShip(hull, geo) {
   [dIkeda, dGiven].forEach((r) => r.addEventListener("change", syncDamping));
   bkOn.addEventListener("change", () => bkSet.classList.toggle("off", !bkOn.checked));
 
-  kxxBtn.addEventListener("click", () => {
-    inp(kxxF).value = inputValue(kxxTyp);
-    kxxNote.textContent = "rule of thumb 0.38 B (typical 0.35–0.40 B)";
-    kxxF.querySelectorAll(".field-error").forEach((e) => e.remove());
-    inp(kxxF).removeAttribute("aria-invalid");
-    scheduleGm();
-  });
-  inp(kxxF).addEventListener("input", () => (kxxNote.textContent = inp(kxxF).value ? "" : "needed by every roll analysis"));
-
-  function fillLoading(ld, water, fromPreset) {
-    if (isNum(ld.displacement_kg) && !isNum(ld.draft_m)) {
-      byDisp.checked = true;
-      inp(dispF).value = inputValue(ld.displacement_kg / dispScale);
-    } else if (isNum(ld.draft_m)) {
-      byDraft.checked = true;
-      inp(draftF).value = inputValue(ld.draft_m);
-    }
-    inp(kgF).value = isNum(ld.KG_m) ? inputValue(ld.KG_m) : "";
-    inp(lcgF).value = isNum(ld.LCG_m) ? inputValue(ld.LCG_m) : "";
-    inp(kxxF).value = isNum(ld.kxx_m) ? inputValue(ld.kxx_m) : "";
-    inp(kyyF).value = isNum(ld.kyy_m) ? inputValue(ld.kyy_m) : "";
-    kxxNote.textContent = isNum(ld.kxx_m) ? (fromPreset ? "from the loading condition" : "") : "not in the hull's data: enter one";
-    const w = ld.water || water;
-    if (w) inp(waterF).value = w;
-    syncLoading();
-    scheduleGm();
-  }
-  function applyPreset(i) {
-    const c = presets[i];
-    if (!c) {
-      presetNote.textContent = "";
-      return;
-    }
-    fillLoading(c, null, true);
-    presetNote.textContent = [c.note, isNum(c.KG_m) ? null : "No KG given: enter one."].filter(Boolean).join(" · ");
-  }
-  if (presetF) {
-    const sel = inp(presetF);
-    sel.addEventListener("change", () => applyPreset(sel.value === "" ? -1 : Number(sel.value)));
-    for (const f of [draftF, dispF, kgF, lcgF, kxxF, kyyF]) inp(f).addEventListener("input", () => {
-      sel.value = "";
-      presetNote.textContent = "";
-    });
-    // The first condition with KG and kxx (the roll needs both), else with KG, else the first.
-    let pick = presets.findIndex((c) => isNum(c.KG_m) && isNum(c.kxx_m));
-    if (pick < 0) pick = presets.findIndex((c) => isNum(c.KG_m));
-    if (pick < 0) pick = 0;
-    sel.value = String(pick);
-    applyPreset(pick);
-  } else {
-    kxxNote.textContent = "not in the hull's data: enter one";
-  }
-  syncLoading();
   syncDamping();
 
   // GM of the loading (hydrostatics API): KM − KG and the dry roll period 2π kxx/√(g GM).
@@ -154,14 +70,13 @@ export function buildShip(hull, geo) {
   }
   async function updateGm() {
     const my = ++gmSeq;
-    const KG = numVal(inp(kgF));
-    const q = { KG_m: isNum(KG) ? KG : null, water: inp(waterF).value };
-    if (byDraft.checked) q.draft_m = numVal(inp(draftF));
+    const ld = card.values();
+    const KG = ld.KG_m;
+    const q = { KG_m: isNum(KG) ? KG : null, water: card.water() };
+    if (card.byDraft()) q.draft_m = ld.draft_m;
     else {
-      const d = numVal(inp(dispF));
-      q.displacement_kg = isNum(d) ? d * dispScale : null;
-      const lcg = numVal(inp(lcgF));
-      if (isNum(lcg)) q.LCG_m = lcg;
+      q.displacement_kg = isNum(ld.displacement_kg) ? ld.displacement_kg : null;
+      if (isNum(ld.LCG_m)) q.LCG_m = ld.LCG_m;
     }
     const size = q.draft_m ?? q.displacement_kg;
     if (!isNum(size) || !(size > 0) || !isNum(KG)) {
@@ -175,13 +90,13 @@ export function buildShip(hull, geo) {
       if (my !== gmSeq) return;
       const hs = r && r.hydrostatics ? r.hydrostatics : r;
       const gm = isNum(hs.gmt_m) ? hs.gmt_m : isNum(hs.kmt_m) ? hs.kmt_m - KG : null;
-      const kxx = numVal(inp(kxxF));
+      const kxx = card.values().kxx_m;
       gmState.gm = gm;
       gmState.omegaDry = isNum(gm) && gm > 0 && isNum(kxx) && kxx > 0 ? Math.sqrt(G * gm) / kxx : null;
       clear(gmNote).append(h("div", {},
         h("span", {}, "GM ", h("strong", { id: "rl-gm-value" }, fmt(gm)), " m"),
         isNum(hs.kmt_m) ? h("span", { class: "muted" }, ` = KM ${fmt(hs.kmt_m)} − KG ${fmt(KG)} m`) : null,
-        !byDraft.checked && isNum(hs.draft_m) ? h("span", { class: "muted" }, ` · floats at T ${fmt(hs.draft_m)} m`) : null,
+        !card.byDraft() && isNum(hs.draft_m) ? h("span", { class: "muted" }, ` · floats at T ${fmt(hs.draft_m)} m`) : null,
         isNum(gmState.omegaDry) ? h("div", { class: "muted" }, `Roll period without added inertia 2π·kxx/√(g·GM) = ${fmt(2 * Math.PI / gmState.omegaDry, { sig: 3 })} s (the jobs add A44)`) : null,
         isNum(gm) && gm <= 0 ? h("div", { class: "error-text" }, "GM ≤ 0: the upright ship is unstable and cannot roll about upright.") : null));
     } catch (e) {
@@ -191,28 +106,13 @@ export function buildShip(hull, geo) {
       clear(gmNote).append(h("span", { class: "muted" }, `GM: ${e.detail || e.message}`));
     }
   }
-  for (const f of [draftF, dispF, kgF, lcgF, kxxF]) inp(f).addEventListener("input", scheduleGm);
-  inp(waterF).addEventListener("change", scheduleGm);
+  card.onChange(scheduleGm);
   scheduleGm();
 
   const clearShipErrors = () => clearErrors(el);
 
   /** {loading, water} or null (errors marked). */
-  function collectLoading() {
-    const water = inp(waterF).value;
-    const loading = {};
-    const fields = [
-      byDraft.checked ? [draftF, "draft_m", "Draft", 1] : [dispF, "displacement_kg", "Displacement", dispScale],
-      [kgF, "KG_m", "KG", 1], [lcgF, "LCG_m", "LCG", 1], [kxxF, "kxx_m", "kxx", 1], [kyyF, "kyy_m", "kyy", 1],
-    ];
-    let ok = true;
-    for (const [f, k, label, scale] of fields) {
-      const r = readNum(f, label);
-      if (r.err) ok = false;
-      else if (r.v !== null) loading[k] = Number((r.v * scale).toPrecision(12)); // missing ones: the API names the field
-    }
-    return ok ? { loading, water } : null;
-  }
+  const collectLoading = () => card.read();
   /** The damping part of a roll case: {ikeda, ikeda_amplitude_deg, bilge_keels} or {damping}. */
   function collectDamping() {
     if (dGiven.checked) {
@@ -239,12 +139,8 @@ export function buildShip(hull, geo) {
   }
 
   function fill(p) {
-    if (presetF) inp(presetF).value = "";
-    presetNote.textContent = "";
     const ld = p.loading || (p.ship && p.ship.loading);
-    if (ld) fillLoading(ld, p.water || (p.ship && p.ship.water), false);
-    const w = p.water || (p.ship && p.ship.water);
-    if (w) inp(waterF).value = w;
+    card.fill(ld, p.water || (p.ship && p.ship.water));
     if (p.damping) {
       dGiven.checked = true;
       inp(b1F).value = inputValue(p.damping.B1 ?? 0);
@@ -265,11 +161,9 @@ export function buildShip(hull, geo) {
 
   function resolve(fieldName) {
     const f = String(fieldName || "");
-    if (f === "params.loading" || f === "params.ship.loading") return byDraft.checked ? draftF : dispF;
-    if (/^params\.(ship\.)?loading\.(draft_m|displacement_kg)$/.test(f)) return byDraft.checked ? draftF : dispF;
+    const loadingField = card.resolve(f);
+    if (loadingField) return loadingField;
     const map = [
-      [/^params\.(ship\.)?loading\.KG_m/, kgF], [/^params\.(ship\.)?loading\.LCG_m/, lcgF], [/^params\.(ship\.)?loading\.kxx_m/, kxxF],
-      [/^params\.(ship\.)?loading\.kyy_m/, kyyF], [/^params\.(ship\.)?(loading\.)?water/, waterF], [/^params\.(ship\.)?loading/, kgF],
       [/^params\.(ship\.)?damping\.B1/, b1F], [/^params\.(ship\.)?damping\.B2/, b2F], [/^params\.(ship\.)?damping\.B3/, b3F],
       [/^params\.(ship\.)?(damping|ikeda)$/, dampSet], [/^params\.(ship\.)?ikeda_amplitude_deg/, ampF],
       [/^params\.(ship\.)?bilge_keels\.length_m/, bkLenF], [/^params\.(ship\.)?bilge_keels\.height_m/, bkHF], [/^params\.(ship\.)?bilge_keels/, bkSet],
@@ -288,8 +182,8 @@ export function buildShip(hull, geo) {
     clearErrors: clearShipErrors,
     gm: () => gmState.gm,
     omegaDry: () => gmState.omegaDry,
-    kxx: () => numVal(inp(kxxF)),
-    presetName: () => (presetF && inp(presetF).value !== "" ? (presets[Number(inp(presetF).value)] || {}).name || null : null),
+    kxx: () => card.values().kxx_m,
+    presetName: card.presetName,
     useDamping({ B1, B2, B3 = 0 }) {
       dGiven.checked = true;
       inp(b1F).value = inputValue(Number(B1.toPrecision(4)));
@@ -302,12 +196,10 @@ export function buildShip(hull, geo) {
     /** Does a job's loading equal the one in the card (so that its ωφ still holds)? */
     sameLoading(ld, water) {
       if (!ld) return false;
-      const now = {
-        draft_m: byDraft.checked ? numVal(inp(draftF)) : null, displacement_kg: byDraft.checked ? null : (numVal(inp(dispF)) ?? NaN) * dispScale,
-        KG_m: numVal(inp(kgF)), LCG_m: numVal(inp(lcgF)), kxx_m: numVal(inp(kxxF)),
-      };
+      const { draft_m, displacement_kg, KG_m, LCG_m, kxx_m } = card.values();
+      const now = { draft_m, displacement_kg, KG_m, LCG_m, kxx_m };
       const eq = (a, b) => (a ?? null) === null ? (b ?? null) === null : isNum(b) && Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a));
-      return Object.keys(now).every((k) => eq(now[k], ld[k])) && (ld.water || water || "sea") === inp(waterF).value;
+      return Object.keys(now).every((k) => eq(now[k], ld[k])) && (ld.water || water || "sea") === card.water();
     },
   };
 }

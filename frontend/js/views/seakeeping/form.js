@@ -2,14 +2,12 @@
 // (sea state, speed, heading, deck points and grid).
 
 import { h, fmt, field, selectField, clearErrors, showErrors, numVal, inputValue, isNum } from "../../core/ui.js";
-import { displacementUnit, presetsOf } from "../../core/hull.js";
+import { loadingCard } from "../../forms/loading.js";
 import { G, KNOT } from "../../core/units.js";
 import { MAX_SPEEDS, MAX_OMEGAS, MAX_POINTS, MAX_GRID, HEADINGS, SEA_PRESETS, SPECTRA, SPEED_UNITS, inp, r3, parseList, num } from "./common.js";
 
 export function buildForm(hull, geo) {
   const { L, B, D } = geo;
-  const { unit: dispUnit, scale: dispScale } = displacementUnit(L);
-  const presets = presetsOf(hull);
   const wn = isNum(L) && L > 0 ? Math.sqrt(G / L) : 1;
 
   // --- mode: RAOs or MSI
@@ -18,49 +16,16 @@ export function buildForm(hull, geo) {
   const modeBar = h("div", { class: "mode-tabs", role: "tablist", "aria-label": "Analysis" }, modeRao, modeMsi);
 
   // --- loading (shared)
-  const presetF = presets.length ? selectField({
-    label: "Loading condition from the hull's metadata", name: "preset", id: "sk-preset",
-    options: [["", "— custom —"], ...presets.map((c, i) => [String(i), c.name || `condition ${i + 1}`])], value: "",
-  }) : null;
-  const presetNote = h("div", { class: "hint", id: "sk-preset-note" });
-  if (presetF) presetF.append(presetNote);
-  const ldName = `sk-ld-${Math.random().toString(36).slice(2, 7)}`;
-  const byDraft = h("input", { type: "radio", name: ldName, value: "draft", id: "sk-by-draft", checked: true });
-  const byDisp = h("input", { type: "radio", name: ldName, value: "displacement", id: "sk-by-disp" });
-  const draftF = field({ label: "Draft T", unit: "m", name: "draft_m", id: "sk-draft", field: "params.loading.draft_m", value: inputValue(geo.T), min: 0 });
-  const dispF = field({ label: "Displacement Δ", unit: dispUnit, name: "displacement", id: "sk-disp", field: "params.loading.displacement_kg", min: 0 });
-  const kgF = field({ label: "KG", unit: "m", name: "KG_m", id: "sk-kg", field: "params.loading.KG_m", placeholder: isNum(D) ? `e.g. ${fmt(D * 0.5, { sig: 2 })}` : "", hint: "Centre of gravity above the baseline." });
-  const lcgF = field({ label: "LCG (optional)", unit: "m", name: "LCG_m", id: "sk-lcg", field: "params.loading.LCG_m", placeholder: "at-rest LCB", hint: "From the hull origin, forward +." });
-  const typical = (id, label, value) => h("button", { type: "button", class: "btn small ghost typical", id, title: "Fill in this rule-of-thumb value", disabled: !isNum(value) }, isNum(value) ? `use ${label} = ${fmt(value, { sig: 3 })} m` : label);
-  const kxxTyp = isNum(B) ? r3(0.35 * B) : null;
-  const kyyTyp = isNum(L) ? r3(0.25 * L) : null;
-  const kxxBtn = typical("sk-kxx-typical", "0.35 B", kxxTyp);
-  const kyyBtn = typical("sk-kyy-typical", "0.25 L", kyyTyp);
-  const kxxF = field({ label: "kxx roll radius of gyration", unit: "m", name: "kxx_m", id: "sk-kxx", field: "params.loading.kxx_m", min: 0 });
-  const kyyF = field({ label: "kyy pitch radius of gyration", unit: "m", name: "kyy_m", id: "sk-kyy", field: "params.loading.kyy_m", min: 0 });
-  const kxxNote = h("div", { class: "hint", id: "sk-kxx-note" });
-  const kyyNote = h("div", { class: "hint", id: "sk-kyy-note" });
-  kxxF.append(kxxNote, kxxBtn);
-  kyyF.append(kyyNote, kyyBtn);
-  inp(kxxF).addEventListener("input", () => (kxxNote.textContent = inp(kxxF).value ? "" : "roll radius needed for the RAOs (optional for MSI)"));
-  inp(kyyF).addEventListener("input", () => (kyyNote.textContent = inp(kyyF).value ? "" : "pitch radius needed"));
-  kxxBtn.addEventListener("click", () => setRadius(kxxF, kxxNote, kxxTyp, "rule of thumb 0.35 B (typical 0.35–0.40 B)"));
-  kyyBtn.addEventListener("click", () => setRadius(kyyF, kyyNote, kyyTyp, "rule of thumb 0.25 L (typical 0.24–0.26 L)"));
-  function setRadius(f, note, v, why) {
-    inp(f).value = inputValue(v);
-    note.textContent = why;
-    f.querySelectorAll(".field-error").forEach((e) => e.remove());
-    inp(f).removeAttribute("aria-invalid");
-  }
-  const waterF = selectField({ label: "Water", name: "water", id: "sk-water", field: "params.water|params.loading.water", options: [["sea", "Sea (1026 kg/m³)"], ["fresh", "Fresh (999 kg/m³)"]], value: "sea" });
-  const loadSet = h("fieldset", { class: "sub-fieldset", id: "sk-loading", "data-field": "params.loading|params.hull_id" },
-    h("legend", {}, "Loading"),
-    presetF,
-    h("div", { class: "seg", role: "radiogroup", "aria-label": "Loading given by" },
-      h("label", {}, byDraft, " by draft"), h("label", {}, byDisp, " by displacement")),
-    h("div", { class: "row three" }, draftF, dispF, kgF, lcgF),
-    h("div", { class: "row" }, kxxF, kyyF),
-    h("div", { class: "row" }, waterF));
+  const card = loadingCard({
+    prefix: "sk", hull, geo, paths: ["params.loading"], waterField: "params.water|params.loading.water",
+    dataField: "params.loading|params.hull_id", waterInLoading: true,
+    kgHint: "Centre of gravity above the baseline.", kgPlaceholder: isNum(D) ? `e.g. ${fmt(D * 0.5, { sig: 2 })}` : "", lcgPlaceholder: "at-rest LCB",
+    radii: [
+      { key: "kxx_m", label: "kxx roll radius of gyration", typical: { factor: 0.35, of: "B", why: "rule of thumb 0.35 B (typical 0.35–0.40 B)" }, needed: "roll radius needed for the RAOs (optional for MSI)" },
+      { key: "kyy_m", label: "kyy pitch radius of gyration", typical: { factor: 0.25, of: "L", why: "rule of thumb 0.25 L (typical 0.24–0.26 L)" }, needed: "pitch radius needed" },
+    ],
+  });
+  const loadSet = card.el;
 
   // --- RAOs
   const speedUnitF = selectField({ label: "Speeds in", name: "speed_unit", id: "sk-speed-unit", options: Object.entries(SPEED_UNITS).map(([k, u]) => [k, u.label]), value: "fr" });
@@ -222,56 +187,6 @@ export function buildForm(hull, geo) {
   modeRao.addEventListener("click", () => setMode("rao"));
   modeMsi.addEventListener("click", () => setMode("msi"));
 
-  const syncLoading = () => {
-    draftF.hidden = !byDraft.checked;
-    dispF.hidden = byDraft.checked;
-  };
-  [byDraft, byDisp].forEach((r) => r.addEventListener("change", syncLoading));
-
-  function fillLoading(ld, water, fromPreset) {
-    if (isNum(ld.displacement_kg) && !isNum(ld.draft_m)) {
-      byDisp.checked = true;
-      inp(dispF).value = inputValue(ld.displacement_kg / dispScale);
-    } else if (isNum(ld.draft_m)) {
-      byDraft.checked = true;
-      inp(draftF).value = inputValue(ld.draft_m);
-    }
-    inp(kgF).value = isNum(ld.KG_m) ? inputValue(ld.KG_m) : "";
-    inp(lcgF).value = isNum(ld.LCG_m) ? inputValue(ld.LCG_m) : "";
-    for (const [f, note, k] of [[kxxF, kxxNote, "kxx_m"], [kyyF, kyyNote, "kyy_m"]]) {
-      inp(f).value = isNum(ld[k]) ? inputValue(ld[k]) : "";
-      note.textContent = isNum(ld[k]) ? (fromPreset ? "from the loading condition" : "") : (fromPreset ? "not in the hull's data: enter one" : "");
-    }
-    const w = ld.water || water;
-    if (w) inp(waterF).value = w;
-    syncLoading();
-  }
-  function applyPreset(i) {
-    const c = presets[i];
-    if (!c) {
-      presetNote.textContent = "";
-      return;
-    }
-    fillLoading(c, null, true);
-    presetNote.textContent = [c.note, isNum(c.KG_m) ? null : "No KG given: enter one."].filter(Boolean).join(" · ");
-  }
-  if (presetF) {
-    const sel = presetF.querySelector("select");
-    sel.addEventListener("change", () => applyPreset(sel.value === "" ? -1 : Number(sel.value)));
-    for (const f of [draftF, dispF, kgF, lcgF, kxxF, kyyF]) inp(f).addEventListener("input", () => {
-      sel.value = "";
-      presetNote.textContent = "";
-    });
-    const first = presets.findIndex((c) => isNum(c.KG_m));
-    const pick = first >= 0 ? first : 0;
-    sel.value = String(pick);
-    applyPreset(pick);
-  } else {
-    kxxNote.textContent = "not in the hull's data: enter one";
-    kyyNote.textContent = "not in the hull's data: enter one";
-  }
-  syncLoading();
-
   // Speeds: unit conversions for the hint and the API (which takes m/s).
   const toMps = (v, unit) => (unit === "kn" ? v * KNOT : unit === "mps" ? v : v * Math.sqrt(G * L));
   const fromMps = (v, unit) => (unit === "kn" ? v / KNOT : unit === "mps" ? v : v / Math.sqrt(G * L));
@@ -421,18 +336,9 @@ export function buildForm(hull, geo) {
     return { v };
   };
   function collectLoading() {
-    const water = inp(waterF).value;
-    const loading = { water };
-    const fields = [
-      byDraft.checked ? [draftF, "draft_m", "Draft", 1] : [dispF, "displacement_kg", "Displacement", dispScale],
-      [kgF, "KG_m", "KG", 1], [lcgF, "LCG_m", "LCG", 1], [kxxF, "kxx_m", "kxx", 1], [kyyF, "kyy_m", "kyy", 1],
-    ];
-    for (const [f, k, label, scale] of fields) {
-      const r = numOf(f, label);
-      if ("err" in r) return null;
-      if (r.v !== null) loading[k] = r.v * scale; // missing ones: the API names the field
-    }
-    return { loading, water };
+    const ld = card.read();
+    if (!ld) api_.revealErrors();
+    return ld;
   }
   function collectRao() {
     clearErrors(el);
@@ -511,10 +417,7 @@ export function buildForm(hull, geo) {
 
   // --- filling from a job's params (a reload of #/hulls/{id}/seakeeping/{job})
   function fillCommon(params) {
-    if (presetF) presetF.querySelector("select").value = "";
-    presetNote.textContent = "";
-    if (params.loading) fillLoading(params.loading, params.water, false);
-    if (params.water) inp(waterF).value = params.water;
+    card.fill(params.loading, params.water);
   }
   const speedText = (mps, unit = inp(speedUnitF).value) => mps.map((v) => inputValue(Number(fromMps(v, unit).toPrecision(4)))).join(", ");
   function fillRao(params) {
@@ -566,7 +469,9 @@ export function buildForm(hull, geo) {
 
   const resolver = (fieldName) => {
     const f = String(fieldName || "");
-    if (f === "params.loading" || f === "loading") return byDraft.checked ? draftF : dispF;
+    if (f === "loading") return card.field("draft_m");
+    const loadingField = card.resolve(f);
+    if (loadingField) return loadingField;
     if (/^params\.hull_id/.test(f)) return null;
     if (/^params\.sea$/.test(f)) return spectrumF;
     if (/^params\.(omega_range|omegas_radps)/.test(f)) return freqF;
