@@ -20,9 +20,12 @@ const r3 = (v) => Number(v.toPrecision(3));
  * @param {object[]} [o.radii]       [{key, label, typical: {factor, of: "B"|"L", why}, needed, placeholder}]
  * @param {string[]} [o.prefer]      the first preset that has all of these keys is picked
  * @param {boolean} [o.waterInLoading] read() also puts the water into the loading
+ * @param {object[]} [o.extras]      more loading inputs built by the caller: [{key, f, label}]
+ * @param {object} [o.radioIds]      ids of the draft / displacement radios ({draft, disp})
  */
 export function loadingCard({ prefix, hull, geo, paths, waterField, dataField, radii = [], prefer = ["KG_m"],
-  kgHint = "G above the baseline.", kgPlaceholder, lcgPlaceholder = "even keel", waterInLoading = false, extra = null }) {
+  kgHint = "G above the baseline.", kgPlaceholder, kgValue, lcgPlaceholder = "even keel", lcgHint = "From the hull origin, forward +.",
+  waterInLoading = false, extras = [], radioIds = {}, extra = null }) {
   const { L, B } = geo;
   const { unit: dispUnit, scale: dispScale } = displacementUnit(L);
   const presets = presetsOf(hull);
@@ -34,13 +37,13 @@ export function loadingCard({ prefix, hull, geo, paths, waterField, dataField, r
   const presetNote = h("div", { class: "hint", id: `${prefix}-preset-note` });
   if (presetF) presetF.append(presetNote);
   const group = `${prefix}-ld-${Math.random().toString(36).slice(2, 7)}`;
-  const byDraft = h("input", { type: "radio", name: group, value: "draft", id: `${prefix}-by-draft`, checked: true });
-  const byDisp = h("input", { type: "radio", name: group, value: "displacement", id: `${prefix}-by-disp` });
+  const byDraft = h("input", { type: "radio", name: group, value: "draft", id: radioIds.draft || `${prefix}-by-draft`, checked: true });
+  const byDisp = h("input", { type: "radio", name: group, value: "displacement", id: radioIds.disp || `${prefix}-by-disp` });
   const draftF = field({ label: "Draft T", unit: "m", name: "draft_m", id: `${prefix}-draft`, field: at("draft_m"), value: inputValue(geo.T), min: 0 });
   const dispF = field({ label: "Displacement Δ", unit: dispUnit, name: "displacement", id: `${prefix}-disp`, field: at("displacement_kg"), min: 0,
     hint: dispUnit === "t" ? "Mass; sent to the API in kg." : null });
-  const kgF = field({ label: "KG", unit: "m", name: "KG_m", id: `${prefix}-kg`, field: at("KG_m"), hint: kgHint, placeholder: kgPlaceholder });
-  const lcgF = field({ label: "LCG (optional)", unit: "m", name: "LCG_m", id: `${prefix}-lcg`, field: at("LCG_m"), placeholder: lcgPlaceholder, hint: "From the hull origin, forward +." });
+  const kgF = field({ label: "KG", unit: "m", name: "KG_m", id: `${prefix}-kg`, field: at("KG_m"), hint: kgHint, placeholder: kgPlaceholder, value: inputValue(kgValue) });
+  const lcgF = field({ label: "LCG (optional)", unit: "m", name: "LCG_m", id: `${prefix}-lcg`, field: at("LCG_m"), placeholder: lcgPlaceholder, hint: lcgHint });
   const waterF = selectField({ label: "Water", name: "water", id: `${prefix}-water`, field: waterField, options: [["sea", "Sea (1026 kg/m³)"], ["fresh", "Fresh (999 kg/m³)"]], value: "sea" });
 
   const listeners = [];
@@ -74,7 +77,7 @@ export function loadingCard({ prefix, hull, geo, paths, waterField, dataField, r
     h("div", { class: "seg", role: "radiogroup", "aria-label": "Loading given by" },
       h("label", {}, byDraft, " by draft"), h("label", {}, byDisp, " by displacement")),
     h("div", { class: "row three" }, draftF, dispF, kgF, lcgF),
-    h("div", { class: "row" }, ...radius.map((r) => r.f), waterF),
+    h("div", { class: "row" }, ...radius.map((r) => r.f), ...extras.map((x) => x.f), waterF),
     extra);
 
   const sync = () => {
@@ -97,6 +100,7 @@ export function loadingCard({ prefix, hull, geo, paths, waterField, dataField, r
       inp(f).value = isNum(ld[spec.key]) ? inputValue(ld[spec.key]) : "";
       note.textContent = isNum(ld[spec.key]) ? (fromPreset ? "from the loading condition" : "") : (fromPreset && spec.needed ? "not in the hull's data: enter one" : "");
     }
+    for (const { key, f } of extras) inp(f).value = isNum(ld[key]) && ld[key] ? inputValue(ld[key]) : "";
     if (ld.water) inp(waterF).value = ld.water;
     sync();
   }
@@ -109,7 +113,7 @@ export function loadingCard({ prefix, hull, geo, paths, waterField, dataField, r
     fill(c, { fromPreset: true });
     presetNote.textContent = [c.note, isNum(c.KG_m) ? null : "No KG given: enter one."].filter(Boolean).join(" · ");
   }
-  const inputs = [draftF, dispF, kgF, lcgF, ...radius.map((r) => r.f)];
+  const inputs = [draftF, dispF, kgF, lcgF, ...radius.map((r) => r.f), ...extras.map((x) => x.f)];
   if (presetF) {
     const sel = inp(presetF);
     sel.addEventListener("change", () => applyPreset(sel.value === "" ? -1 : Number(sel.value)));
@@ -127,7 +131,8 @@ export function loadingCard({ prefix, hull, geo, paths, waterField, dataField, r
   }
   sync();
 
-  const byKey = { KG_m: kgF, LCG_m: lcgF, ...Object.fromEntries(radius.map((r) => [r.spec.key, r.f])) };
+  const byKey = { KG_m: kgF, LCG_m: lcgF, ...Object.fromEntries(radius.map((r) => [r.spec.key, r.f])),
+    ...Object.fromEntries(extras.map((x) => [x.key, x.f])) };
   return {
     el,
     water: () => inp(waterF).value,
@@ -146,7 +151,8 @@ export function loadingCard({ prefix, hull, geo, paths, waterField, dataField, r
       const water = inp(waterF).value;
       const loading = waterInLoading ? { water } : {};
       const specs = [byDraft.checked ? [draftF, "draft_m", "Draft", 1] : [dispF, "displacement_kg", "Displacement", dispScale],
-        [kgF, "KG_m", "KG", 1], [lcgF, "LCG_m", "LCG", 1], ...radius.map((r) => [r.f, r.spec.key, r.spec.key.replace(/_m$/, ""), 1])];
+        [kgF, "KG_m", "KG", 1], [lcgF, "LCG_m", "LCG", 1], ...radius.map((r) => [r.f, r.spec.key, r.spec.key.replace(/_m$/, ""), 1]),
+        ...extras.map((x) => [x.f, x.key, x.label, 1])];
       let ok = true;
       for (const [f, k, label, scale] of specs) {
         const v = numVal(inp(f));

@@ -11,6 +11,7 @@ import {
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../core/plots.js";
 import { jobRunner, progressBox } from "../core/jobs.js";
 import { headerCard, sectionsOf } from "../core/hull.js";
+import { loadingCard } from "../forms/loading.js";
 
 export const NAME = "gz";
 const RAD = 180 / Math.PI; // 57.2958 deg
@@ -68,29 +69,13 @@ export async function render(root, params, ctx) {
 function buildForm(hull, p, L, xMid) {
   const T = designDraft(hull);
   const KG = metadataKG(hull);
-  const modeName = `ld-mode-${Math.random().toString(36).slice(2, 6)}`;
-  const modeDraft = h("input", { type: "radio", name: modeName, value: "draft", id: "gz-mode-draft", checked: true });
-  const modeDisp = h("input", { type: "radio", name: modeName, value: "displacement", id: "gz-mode-disp" });
-  const draftF = field({ label: "Draft T", unit: "m", name: "draft_m", id: "gz-draft", field: "params.loading.draft_m", value: inputValue(T), min: 0 });
-  // Model-scale hulls are weighed in kg, ships in tonnes.
-  const dispUnit = isNum(L) && L < 10 ? "kg" : "t";
-  const dispScale = dispUnit === "t" ? 1000 : 1;
-  const dispF = field({ label: "Displacement Δ", unit: dispUnit, name: "displacement", id: "gz-disp", field: "params.loading.displacement_kg", min: 0, hint: dispUnit === "t" ? "Sent to the API in kg." : null });
-  const presets = Array.isArray(hull.metadata && hull.metadata.loading_conditions) ? hull.metadata.loading_conditions.filter((c) => c && typeof c === "object") : [];
-  const presetF = presets.length ? selectField({
-    label: "Loading condition from the hull's metadata", name: "preset", id: "gz-preset",
-    options: [["", "— custom —"], ...presets.map((c, i) => [String(i), c.name || `condition ${i + 1}`])], value: "",
-  }) : null;
-  const presetNote = h("div", { class: "hint", id: "gz-preset-note" });
-  if (presetF) presetF.append(presetNote);
-  const kgF = field({
-    label: "KG", unit: "m", name: "KG_m", id: "gz-kg", field: "params.loading.KG_m", value: inputValue(KG),
-    placeholder: isNum(p.D) ? `e.g. ${fmt(p.D * 0.5, { sig: 3 })}` : "",
-    hint: "Centre of gravity above the baseline.",
-  });
-  const lcgF = field({ label: "LCG (optional)", unit: "m", name: "LCG_m", id: "gz-lcg", field: "params.loading.LCG_m", placeholder: "from AP", hint: "Forward + from the hull origin; blank: even keel." });
   const fsF = field({ label: "Free-surface rise GG′ (optional)", unit: "m", name: "free_surface_m", id: "gz-fs", field: "params.loading.free_surface_m", placeholder: "0", hint: "Σ FSM / Δ; added to KG (fluid GM)." });
-  const waterF = selectField({ label: "Water", name: "water", id: "gz-water", field: "params.water", options: [["sea", "Sea (1026 kg/m³)"], ["fresh", "Fresh (999 kg/m³)"]], value: "sea" });
+  const card = loadingCard({
+    prefix: "gz", hull, geo: { ...p, L, T }, paths: ["params.loading"], waterField: "params.water",
+    radioIds: { draft: "gz-mode-draft", disp: "gz-mode-disp" }, kgValue: KG, kgHint: "Centre of gravity above the baseline.",
+    kgPlaceholder: isNum(p.D) ? `e.g. ${fmt(p.D * 0.5, { sig: 3 })}` : "", lcgPlaceholder: "from AP", lcgHint: "Forward + from the hull origin; blank: even keel.",
+    extras: [{ key: "free_surface_m", f: fsF, label: "Free-surface rise" }],
+  });
   const trimF = selectField({ label: "Trim while heeling", name: "trim", id: "gz-trim", field: "params.trim", options: [["free", "Free (balanced LCG)"], ["fixed", "Fixed"]], value: "free" });
   const fromF = field({ label: "Heel from", unit: "deg", name: "heel_from", id: "gz-heel-from", value: "0" });
   const toF = field({ label: "to", unit: "deg", name: "heel_to", id: "gz-heel-to", value: "90" });
@@ -120,12 +105,7 @@ function buildForm(hull, p, L, xMid) {
   }, "Compare calm / crest / trough");
 
   const el = h("form", { id: "gz-form", class: "form compact", novalidate: true },
-    presetF,
-    h("div", { class: "seg", role: "radiogroup", "aria-label": "Loading given by" },
-      h("label", {}, modeDraft, " by draft"), h("label", {}, modeDisp, " by displacement")),
-    h("div", { class: "row" }, draftF, dispF),
-    h("div", { class: "row" }, kgF, lcgF),
-    h("div", { class: "row" }, fsF, waterF),
+    card.el,
     h("div", { class: "row" }, trimF),
     heelGroup,
     waveBox,
@@ -134,15 +114,6 @@ function buildForm(hull, p, L, xMid) {
     h("div", { class: "actions" }, submitBtn, compareBtn));
 
   const inp = (f) => f.querySelector("input,select");
-  const syncMode = () => {
-    const byDraft = modeDraft.checked;
-    draftF.hidden = !byDraft;
-    dispF.hidden = byDraft;
-  };
-  modeDraft.addEventListener("change", syncMode);
-  modeDisp.addEventListener("change", syncMode);
-  syncMode();
-
   const syncBoxes = () => {
     waveBox.classList.toggle("off", !waveOn.checked);
     attBox.classList.toggle("off", !attOn.checked);
@@ -180,30 +151,16 @@ function buildForm(hull, p, L, xMid) {
     // Locations inside params the form has no input for go to the nearest group.
     resolver(fieldName) {
       const f = String(fieldName || "");
-      if (f === "params.loading" || f === "loading") return modeDraft.checked ? draftF : dispF;
+      const short = f.replace(/^params\./, "");
+      const bare = ["KG_m", "LCG_m", "draft_m", "displacement_kg", "free_surface_m"].includes(short); // the API's older short form
+      const loadingField = card.resolve(`params.${short}`) || (bare ? card.resolve(`params.loading.${short}`) : null);
+      if (loadingField) return loadingField;
       if (/^(params\.)?heels?_deg/.test(f)) return heelGroup;
       if (/^(params\.)?hull_id/.test(f)) return null;
-      const short = f.replace(/^params\./, "");
-      const map = { "loading.KG_m": kgF, "loading.LCG_m": lcgF, "loading.free_surface_m": fsF, "loading.draft_m": draftF, "loading.displacement_kg": dispF, KG_m: kgF, LCG_m: lcgF, draft_m: draftF, displacement_kg: dispF };
-      return map[short] || null;
+      return null;
     },
-    fill(params, { loadingOnly = false } = {}) {
-      const ld = params.loading || {};
-      if (isNum(ld.displacement_kg) && !isNum(ld.draft_m)) {
-        modeDisp.checked = true;
-        inp(dispF).value = inputValue(ld.displacement_kg / dispScale);
-      } else if (isNum(ld.draft_m)) {
-        modeDraft.checked = true;
-        inp(draftF).value = inputValue(ld.draft_m);
-      }
-      syncMode();
-      if (isNum(ld.KG_m)) inp(kgF).value = inputValue(ld.KG_m);
-      inp(lcgF).value = isNum(ld.LCG_m) ? inputValue(ld.LCG_m) : "";
-      inp(fsF).value = isNum(ld.free_surface_m) && ld.free_surface_m ? inputValue(ld.free_surface_m) : "";
-      const water = params.water || ld.water;
-      if (water) inp(waterF).value = water;
-      if (loadingOnly) return;
-      if (presetF) presetF.querySelector("select").value = "";
+    fill(params) {
+      card.fill(params.loading || {}, params.water || (params.loading || {}).water);
       if (params.trim) inp(trimF).value = params.trim;
       const heels = params.heels_deg;
       if (Array.isArray(heels) && heels.length > 1) {
@@ -238,26 +195,9 @@ function buildForm(hull, p, L, xMid) {
       if (Number.isNaN(v)) return { err: bad(f, `${label}: not a number: '${inp(f).value}'`) };
       return { v };
     };
-    const loading = {};
-    if (modeDraft.checked) {
-      const r = num(draftF, "Draft");
-      if ("err" in r) return null;
-      loading.draft_m = r.v; // null lets the API say "draft_m or displacement_kg required"
-    } else {
-      const r = num(dispF, "Displacement");
-      if ("err" in r) return null;
-      loading.displacement_kg = r.v === null ? null : r.v * dispScale;
-    }
-    let r = num(kgF, "KG");
-    if ("err" in r) return null;
-    if (r.v !== null) loading.KG_m = r.v; // missing KG: the API names the field
-    r = num(lcgF, "LCG");
-    if ("err" in r) return null;
-    if (r.v !== null) loading.LCG_m = r.v;
-    r = num(fsF, "Free-surface rise");
-    if ("err" in r) return null;
-    if (r.v !== null) loading.free_surface_m = r.v;
-    for (const k of Object.keys(loading)) if (loading[k] === null) delete loading[k];
+    const ld = card.read();
+    if (!ld) return null;
+    const { loading } = ld;
 
     const a = numVal(inp(fromF));
     const b = numVal(inp(toF));
@@ -270,7 +210,7 @@ function buildForm(hull, p, L, xMid) {
     const heels = Array.from({ length: n }, (_, i) => Number((a + i * s).toFixed(6)));
     if (heels[heels.length - 1] < b - 1e-9) heels.push(b);
 
-    const params = { hull_id: hull.id, loading, water: inp(waterF).value, heels_deg: heels, trim: inp(trimF).value };
+    const params = { hull_id: hull.id, loading, water: ld.water, heels_deg: heels, trim: inp(trimF).value };
     if (waveOn.checked) {
       const wave = {};
       for (const [f, k, label, required] of [[lamF, "length_m", "Wave length", true], [hwF, "height_m", "Wave height", true], [crestF, "crest_x_m", "Crest position", false]]) {
@@ -290,30 +230,6 @@ function buildForm(hull, p, L, xMid) {
       params.attitude = att;
     }
     return { kind: "gz", params };
-  }
-
-  function applyPreset(i) {
-    const c = presets[i];
-    if (!c) {
-      presetNote.textContent = "";
-      return;
-    }
-    api_.fill({ loading: { draft_m: c.draft_m, displacement_kg: c.displacement_kg, KG_m: c.KG_m, LCG_m: c.LCG_m }, water: c.water }, { loadingOnly: true });
-    if (!isNum(c.KG_m)) inp(kgF).value = "";
-    presetNote.textContent = [c.note, isNum(c.KG_m) ? null : "No KG given: enter one."].filter(Boolean).join(" · ");
-  }
-  if (presetF) {
-    const sel = presetF.querySelector("select");
-    sel.addEventListener("change", () => applyPreset(sel.value === "" ? -1 : Number(sel.value)));
-    // Loading fields edited by hand no longer match the preset.
-    for (const f of [draftF, dispF, kgF, lcgF]) inp(f).addEventListener("input", () => {
-      sel.value = "";
-      presetNote.textContent = "";
-    });
-    const first = presets.findIndex((c) => isNum(c.KG_m));
-    const pick = first >= 0 ? first : 0;
-    sel.value = String(pick);
-    applyPreset(pick);
   }
 
   el.addEventListener("submit", (ev) => {
