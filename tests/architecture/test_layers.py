@@ -47,7 +47,7 @@ def offenders(layer: str, allowed: tuple[str, ...]) -> list[str]:
 @pytest.mark.parametrize("layer, allowed", [
     ("physics", ("hullab.physics",)),
     ("workbench", ("hullab.workbench", "hullab.physics")),
-    ("contracts", ("hullab.contracts", "hullab.physics")),
+    ("contracts", ("hullab.contracts", "hullab.workbench", "hullab.physics")),
     ("db", ("hullab.db", "hullab.contracts", "hullab.physics", "hullab.config")),
     ("jobs", ("hullab.jobs", "hullab.contracts", "hullab.db", "hullab.workbench", "hullab.physics", "hullab.config")),
     ("services", ("hullab.services", "hullab.contracts", "hullab.jobs", "hullab.db", "hullab.workbench",
@@ -56,7 +56,8 @@ def offenders(layer: str, allowed: tuple[str, ...]) -> list[str]:
 ])
 def test_a_layer_imports_only_the_layers_below_it(layer, allowed):
     """physics is pure numerics; the workbench is an application of the physics only; the
-    contracts turn requests into physics objects and know nothing of the web or the jobs; the
+    contracts turn requests into physics objects (a study's, into the workbench's conditions and
+    effects) and know nothing of the web or the jobs; the
     database stores hulls, jobs and studies and knows nothing of the jobs' kinds; the job
     engine and the services (use cases) never import the web layer; the web layer reaches the
     jobs, the database, the workbench and the physics only through the services."""

@@ -3,7 +3,7 @@ conditions each kind reads and its measurement CSV columns."""
 
 from __future__ import annotations
 
-from hullab.jobs.kinds.study import MAX_RECORDS
+from hullab.contracts.params.study import MAX_RECORDS
 from hullab.workbench.catalog import EFFECTS, KINDS
 from hullab.workbench.conditions import describe
 from hullab.workbench.measurements import describe_columns

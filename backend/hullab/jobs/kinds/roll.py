@@ -11,45 +11,23 @@ Arrays are stored at ``output_dt_s`` (at most ``MAX_OUTPUT`` samples) to 5 signi
 from __future__ import annotations
 
 import math
-from typing import Literal
 
-from pydantic import Field, model_validator
-
+from hullab.contracts.params.roll import RollDecayParams, RollSimulationParams
 from hullab.physics.roll import seaway as sw
+from hullab.physics.roll.damping import ikeda_roll_damping
 from hullab.physics.roll.mathieu import operating_point
 from hullab.physics.roll.one_dof import one_dof_model, simulate_1dof
-from hullab.physics.roll.timeseries import RollTimeSeries, decay_analysis
-
-from ...contracts.base import invalid
-from ...contracts.roll_case import RollCaseParams, WaveSpec, check_case, steps_error
-from ..registry import JobContext, JobKind, register
-from ...contracts.results.roll import RollDecayResult, RollSimulationResult
 from hullab.physics.roll.three_dof import simulate_3dof
-from hullab.physics.roll.damping import ikeda_roll_damping
+from hullab.physics.roll.timeseries import RollTimeSeries, decay_analysis
 from hullab.physics.seakeeping.roll import roll_natural_frequency
-from ..registry import columns_to_csv
+
+from ...contracts.results.roll import RollDecayResult, RollSimulationResult
+from ...contracts.roll_case import check_case, steps_error
+from ..registry import JobContext, JobKind, columns_to_csv, register
 
 MAX_OUTPUT = 6000
 UNITS = {"time_s": "s", "roll_deg": "deg", "roll_rate_degps": "deg/s", "pitch_deg": "deg (bow up +)",
          "heave_m": "m (up +)", "wave_m": "m (at G's station)", "max_roll_deg": "deg"}
-
-
-class RollSimulationParams(RollCaseParams):
-    model: Literal["1dof", "3dof"] = "1dof"
-    heading_deg: float = Field(180.0, ge=-360, le=360, description="wave heading: 180 head, 90 beam, 0 following")
-    wave: WaveSpec = Field(default_factory=WaveSpec)
-    duration_s: float = Field(600.0, gt=0, le=4 * 3600, description="simulated time [s]")
-    dt_s: float = Field(0.1, gt=0, le=5, description="integration step [s]")
-    initial_roll_deg: float = Field(1.0, ge=-60, le=60, description="heel at t = 0 [deg], starboard down +")
-    radiation: Literal["constant", "cummins"] = Field("constant", description="3-DOF radiation forces")
-    output_dt_s: float | None = Field(None, gt=0, description="interval of the stored samples [s]")
-
-    @model_validator(mode="after")
-    def _steps(self):
-        errors = steps_error(self.duration_s, self.dt_s)
-        if errors:
-            raise invalid("RollSimulationParams", errors)
-        return self
 
 
 def _output_dt(duration_s: float, dt_s: float, requested: float | None) -> float:
@@ -127,14 +105,6 @@ def run_simulation(p: RollSimulationParams, ctx: JobContext) -> dict:
     out["operating_point"] = _operating_point(seaway, facts, p.ikeda_amplitude_deg)
     out["units"] = UNITS
     return out
-
-
-class RollDecayParams(RollCaseParams):
-    model: Literal["1dof", "3dof"] = "1dof"
-    initial_roll_deg: float = Field(15.0, ge=0.5, le=60, description="heel at release [deg]")
-    duration_s: float | None = Field(None, gt=0, le=4 * 3600, description="default: 15 natural roll periods")
-    dt_s: float | None = Field(None, gt=0, le=5, description="default: natural roll period / 100")
-    radiation: Literal["constant", "cummins"] = "constant"
 
 
 def run_decay(p: RollDecayParams, ctx: JobContext) -> dict:

@@ -9,12 +9,13 @@ wave length (lambda/L) or frequency (seed 001 Figs. 18, 30-31). It fans out: one
 
 from __future__ import annotations
 
+import csv
+import io
 import math
-from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, Field, model_validator
 
+from hullab.contracts.params.roll_maps import InceStruttParams, ShipPoint, SusceptibilityParams
 from hullab.physics.constants import G
 from hullab.physics.roll import seaway as sw
 from hullab.physics.roll.damping import RollDamping, ikeda_roll_damping_speeds
@@ -22,50 +23,9 @@ from hullab.physics.roll.ikeda import roll_geometry
 from hullab.physics.roll.mathieu import is_unstable, ship_to_standard
 from hullab.physics.roll.one_dof import one_dof_model, simulate_1dof
 
-from ...contracts.base import STRICT, invalid
-from ..registry import JobContext, JobKind, register
-from ...contracts.roll_case import RollCaseParams, check_case, steps_error
 from ...contracts.results.roll import InceStruttResult, SusceptibilityMapResult
-import csv
-import io
-
-MAX_CHART_POINTS = 40_000
-MAX_MAP_POINTS = 2_000
-
-
-# --------------------------------------------------------------------------- Ince-Strutt chart
-class ShipPoint(RollCaseParams):
-    """A ship on a regular wave: its operating point (delta, eps, c) on the chart."""
-
-    heading_deg: float = Field(180.0, ge=-360, le=360)
-    wave_height_m: float = Field(..., gt=0, description="crest-to-trough height [m]")
-    wave_length_m: float | None = Field(None, gt=0, description="default: the water-line length L")
-
-
-class InceStruttParams(BaseModel):
-    model_config = STRICT
-    zeta: float | None = Field(None, ge=0, le=0.5, description="roll damping ratio, c = 2 zeta sqrt(delta) in "
-                               "standard form; default: the ship's zeta when a ship is given, else 0")
-    c: float | None = Field(None, ge=0, le=2, description="constant damping of the standard form (instead of zeta)")
-    delta_min: float = Field(0.0, ge=-0.5, le=5)
-    delta_max: float = Field(1.5, gt=0, le=6)
-    eps_max: float = Field(1.0, gt=0, le=3)
-    n_delta: int = Field(121, ge=5, le=400)
-    n_eps: int = Field(61, ge=3, le=200)
-    ship: ShipPoint | None = None
-
-    @model_validator(mode="after")
-    def _grid(self):
-        errors = []
-        if self.delta_max <= self.delta_min:
-            errors.append((("delta_max",), "value_error", "must exceed delta_min"))
-        if self.n_delta * self.n_eps > MAX_CHART_POINTS:
-            errors.append((("n_delta",), "value_error", f"n_delta x n_eps must not exceed {MAX_CHART_POINTS}"))
-        if self.c is not None and self.zeta is not None:
-            errors.append((("c",), "value_error", "give zeta or c, not both"))
-        if errors:
-            raise invalid("InceStruttParams", errors)
-        return self
+from ...contracts.roll_case import check_case, steps_error
+from ..registry import JobContext, JobKind, register
 
 
 def _ship_point(s: ShipPoint, ctx: JobContext) -> dict:
@@ -121,39 +81,6 @@ def _ince_hulls(p: InceStruttParams) -> list[int]:
 
 def _ince_check(p: InceStruttParams, hulls: dict):
     return [(f"ship.{loc}", msg) for loc, msg in check_case(p.ship, hulls)] if p.ship is not None else []
-
-
-# --------------------------------------------------------------------------- susceptibility map
-class SusceptibilityParams(RollCaseParams):
-    heading_deg: float = Field(180.0, ge=-360, le=360, description="180 head, 0 following seas")
-    speeds_mps: list[float] = Field(..., min_length=1, max_length=40, description="ship speeds [m/s]")
-    heights_m: list[float] = Field(..., min_length=1, max_length=10, description="wave heights [m]")
-    x_axis: Literal["lambda_over_L", "omega_radps"] = "lambda_over_L"
-    x_values: list[float] = Field(..., min_length=1, max_length=40, description="wave lengths / L or frequencies")
-    duration_s: float | None = Field(None, gt=0, le=3 * 3600, description="default: 40 natural roll periods")
-    dt_s: float | None = Field(None, gt=0, le=5, description="default: natural roll period / 60")
-    initial_roll_deg: float = Field(1.0, gt=0, le=20, description="initial heel that seeds the instability [deg]")
-    heel_step_deg: float = Field(1.0, ge=0.5, le=5, description="heel step of the restoring tables [deg]")
-
-    @model_validator(mode="after")
-    def _grid(self):
-        errors = []
-        n = len(self.speeds_mps) * len(self.heights_m) * len(self.x_values)
-        if n > MAX_MAP_POINTS:
-            errors.append((("x_values",), "value_error", f"{n} points exceed the {MAX_MAP_POINTS} allowed"))
-        for name in ("speeds_mps", "heights_m", "x_values"):
-            v = getattr(self, name)
-            if any(b <= a for a, b in zip(v, v[1:])):
-                errors.append(((name,), "value_error", "must be strictly increasing"))
-        if any(s < 0 or s > 40 for s in self.speeds_mps):
-            errors.append((("speeds_mps",), "value_error", "speeds must lie in [0, 40] m/s"))
-        if any(h <= 0 for h in self.heights_m) or any(x <= 0 for x in self.x_values):
-            errors.append((("heights_m",), "value_error", "heights and x values must be > 0"))
-        if self.duration_s and self.dt_s:
-            errors += steps_error(self.duration_s, self.dt_s)
-        if errors:
-            raise invalid("SusceptibilityParams", errors)
-        return self
 
 
 def _wave_length(p: SusceptibilityParams, x: float, length: float) -> float:

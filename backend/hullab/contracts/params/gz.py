@@ -1,0 +1,56 @@
+"""The gz job's parameters: the loading, the heels, and a wave or a running attitude."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, Field, model_validator
+
+from hullab.contracts.base import STRICT
+from hullab.contracts.loading import LoadingParams
+
+
+class WaveParams(BaseModel):
+    model_config = STRICT
+    length_m: float = Field(..., gt=0, description="wave length [m]")
+    height_m: float = Field(..., ge=0, description="crest-to-trough height [m]")
+    crest_x_m: float | None = Field(None, description="crest position from the hull origin [m]; default amidships")
+
+
+class AttitudeParams(BaseModel):
+    model_config = STRICT
+    sinkage_m: float = Field(..., description="running sinkage, down + [m], at x_m")
+    trim_deg: float = Field(..., ge=-20, le=20, description="running trim, bow up + [deg]")
+    x_m: float | None = Field(None, description="where the sinkage is measured [m]; default the LCG")
+
+
+class GZParams(BaseModel):
+    model_config = STRICT
+    hull_id: int
+    loading: LoadingParams
+    water: Literal["sea", "fresh"] = "sea"
+    heels_deg: list[float] | None = Field(
+        None, min_length=2, max_length=721, description="heels [deg]; default 0..heel_max_deg"
+    )
+    heel_max_deg: float = Field(90.0, gt=0, le=180)
+    heel_step_deg: float = Field(1.0, gt=0, le=30)
+    trim: Literal["free", "fixed"] = "free"
+    wave: WaveParams | None = None
+    attitude: AttitudeParams | None = None
+    flooding_angle_deg: float | None = Field(None, gt=0, le=180)
+
+    @model_validator(mode="after")
+    def _consistent(self):
+        if self.wave is not None and self.attitude is not None:
+            raise ValueError("give either wave or attitude, not both")
+        if self.heels_deg is not None and any(b <= a for a, b in zip(self.heels_deg, self.heels_deg[1:])):
+            raise ValueError("heels_deg must be strictly increasing")
+        return self
+
+    def heels(self) -> np.ndarray:
+        if self.heels_deg is not None:
+            return np.asarray(self.heels_deg, dtype=float)
+        n = int(round(self.heel_max_deg / self.heel_step_deg))
+        heels = np.arange(n + 1) * self.heel_step_deg
+        return heels if heels[-1] >= self.heel_max_deg - 1e-9 else np.append(heels, self.heel_max_deg)
