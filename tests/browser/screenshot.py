@@ -106,7 +106,7 @@ def main() -> int:
     ap.add_argument("--out", default=str(ROOT / "docs" / "screenshot.png"))
     ap.add_argument("--hull", default=None, help="part of the demo hull's name (default: containership)")
     ap.add_argument("--full-page", action="store_true", help="capture the whole page, not 1400×900")
-    ap.add_argument("--view", choices=("gz", "roll", "study", "studies"), default="gz",
+    ap.add_argument("--view", choices=("gz", "roll", "study", "studies", "resistance", "seakeeping"), default="gz",
                     help="which view to capture (default: gz)")
     ap.add_argument("--scroll", default=None,
                     help="--view study: 'diagnosis' (iteration 0's diagnosis) or an element id to scroll to")
@@ -137,6 +137,9 @@ def main() -> int:
                     shoot_study(page, server.url, args.scroll)
                 elif args.view == "studies":
                     shoot_studies(page, server.url)
+                elif args.view in ("resistance", "seakeeping"):  # the form as it opens
+                    page.goto(f"{server.url}/#/hulls/{hull['id']}/{args.view}")
+                    page.wait_for_selector("#res-form" if args.view == "resistance" else "#sk-loading")
                 else:
                     page.goto(f"{server.url}/#/hulls/{hull['id']}/gz")
                     page.wait_for_selector("#gz-form")

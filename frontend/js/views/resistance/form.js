@@ -3,9 +3,8 @@
 import { h, fmt, field, selectField, clearErrors, showErrors, numVal, particulars, metadataKG, inputValue, isNum } from "../../core/ui.js";
 import { sectionsOf, displacementUnit, presetsOf } from "../../core/hull.js";
 import { G, KNOT } from "../../core/units.js";
+import { loadingCard } from "../../forms/loading.js";
 import { MAX_SPEEDS, CASE_COLORS, SPEED_UNITS, uid, inp, num } from "./common.js";
-
-/** A hull's loading condition presets (metadata.loading_conditions). */
 
 /** The preset to start with: the first that has a KG, else the first. */
 function defaultPreset(presets) {
@@ -35,31 +34,13 @@ export function buildForm(hull, library) {
   const modeHull = h("input", { type: "radio", name: craftName, value: "hull", id: "res-mode-hull", checked: true });
   const modeDirect = h("input", { type: "radio", name: craftName, value: "direct", id: "res-mode-direct" });
 
-  const presetF = presets.length ? selectField({
-    label: "Loading condition from the hull's metadata", name: "preset", id: "res-preset",
-    options: [["", "— custom —"], ...presets.map((c, i) => [String(i), c.name || `condition ${i + 1}`])], value: "",
-  }) : null;
-  const presetNote = h("div", { class: "hint", id: "res-preset-note" });
-  if (presetF) presetF.append(presetNote);
-  const ldName = `res-ld-${uid()}`;
-  const byDraft = h("input", { type: "radio", name: ldName, value: "draft", id: "res-by-draft", checked: true });
-  const byDisp = h("input", { type: "radio", name: ldName, value: "displacement", id: "res-by-disp" });
-  const draftF = field({ label: "Draft T at rest", unit: "m", name: "draft_m", id: "res-draft", field: "params.loading.draft_m|params.cases.0.loading.draft_m", value: inputValue(p.T), min: 0 });
-  const dispF = field({ label: "Displacement Δ", unit: dispUnit, name: "displacement", id: "res-disp", field: "params.loading.displacement_kg|params.cases.0.loading.displacement_kg", min: 0, hint: dispUnit === "t" ? "Mass; sent to the API in kg." : "Mass." });
-  const kgF = field({
-    label: "KG", unit: "m", name: "KG_m", id: "res-kg", field: "params.loading.KG_m|params.cases.0.loading.KG_m", value: inputValue(KG0),
-    placeholder: kgExample, hint: "Required: centre of gravity above the baseline (Savitsky’s VCG).",
-  });
-  const lcgF = field({
-    label: "LCG (optional)", unit: "m", name: "LCG_m", id: "res-lcg", field: "params.loading.LCG_m|params.cases.0.loading.LCG_m",
-    placeholder: "at-rest LCB", hint: "From the hull origin, forward +; blank: G above the at-rest LCB.",
+  const card = loadingCard({
+    prefix: "res", hull, geo: { ...p, L }, paths: ["params.loading", "params.cases.0.loading"], waterField: "params.water",
+    waterInLoading: true, kgValue: KG0, kgPlaceholder: kgExample, kgHint: "Required: centre of gravity above the baseline (Savitsky’s VCG).",
+    lcgPlaceholder: "at-rest LCB", lcgHint: "From the hull origin, forward +; blank: G above the at-rest LCB.",
   });
   const hullBox = h("div", { class: "stack tight", id: "res-hull-inputs", "data-field": "params.hull_id|params.cases.0.hull_id|params.loading|params.cases.0.loading" },
-    presetF,
-    h("div", { class: "seg", role: "radiogroup", "aria-label": "Loading given by" },
-      h("label", {}, byDraft, " by draft"), h("label", {}, byDisp, " by displacement")),
-    h("div", { class: "row" }, draftF, dispF, kgF),
-    h("div", { class: "row", id: "res-hull-water-slot" }, lcgF));
+    card.el, h("div", { class: "row", id: "res-hull-water-slot" }));
 
   // Direct inputs, prefilled from what the hull tells (generator parameters, design loading).
   const xs = sectionsOf(hull).map((s) => s.x);
@@ -78,7 +59,7 @@ export function buildForm(hull, library) {
     h("div", { class: "row" }, vcgD, beamD),
     h("div", { class: "row" }, betaD, lenD),
     h("div", { class: "row", id: "res-direct-water-slot" }));
-  const waterF = selectField({ label: "Water", name: "water", id: "res-water", field: "params.water", options: [["sea", "Sea (1026 kg/m³)"], ["fresh", "Fresh (999 kg/m³)"]], value: "sea" });
+  const waterF = card.field("water");
 
   const craftSet = h("fieldset", { class: "sub-fieldset" },
     h("legend", {}, "Craft"),
@@ -194,13 +175,12 @@ export function buildForm(hull, library) {
     const direct = modeDirect.checked;
     hullBox.hidden = direct;
     directBox.hidden = !direct;
-    draftF.hidden = !byDraft.checked;
-    dispF.hidden = byDraft.checked;
     // One water for the whole sweep: next to the LCG (hull) or under the direct inputs.
     (direct ? directBox.querySelector("#res-direct-water-slot") : hullBox.querySelector("#res-hull-water-slot")).append(waterF);
     updateHint();
   };
-  [modeHull, modeDirect, byDraft, byDisp].forEach((r) => r.addEventListener("change", syncMode));
+  [modeHull, modeDirect].forEach((r) => r.addEventListener("change", syncMode));
+  card.onChange(() => updateHint());
 
   // Speeds: the list, and a hint with its range in the other units.
   function speedList() {
@@ -270,40 +250,6 @@ export function buildForm(hull, library) {
     updateHint();
   });
 
-  function applyPreset(i) {
-    const c = presets[i];
-    if (!c) {
-      presetNote.textContent = "";
-      return;
-    }
-    fillLoading({ draft_m: c.draft_m, displacement_kg: c.displacement_kg, KG_m: c.KG_m, LCG_m: c.LCG_m });
-    if (!isNum(c.KG_m)) inp(kgF).value = "";
-    if (c.water) inp(waterF).value = c.water;
-    presetNote.textContent = [c.note, isNum(c.KG_m) ? null : "No KG given: enter one."].filter(Boolean).join(" · ");
-  }
-  function fillLoading(ld) {
-    if (isNum(ld.displacement_kg) && !isNum(ld.draft_m)) {
-      byDisp.checked = true;
-      inp(dispF).value = inputValue(ld.displacement_kg / dispScale);
-    } else if (isNum(ld.draft_m)) {
-      byDraft.checked = true;
-      inp(draftF).value = inputValue(ld.draft_m);
-    }
-    if (isNum(ld.KG_m)) inp(kgF).value = inputValue(ld.KG_m);
-    inp(lcgF).value = isNum(ld.LCG_m) ? inputValue(ld.LCG_m) : "";
-    syncMode();
-  }
-  if (presetF) {
-    const sel = presetF.querySelector("select");
-    sel.addEventListener("change", () => applyPreset(sel.value === "" ? -1 : Number(sel.value)));
-    for (const f of [draftF, dispF, kgF, lcgF]) inp(f).addEventListener("input", () => {
-      sel.value = "";
-      presetNote.textContent = "";
-    });
-    const pick = defaultPreset(presets);
-    sel.value = String(pick);
-    applyPreset(pick);
-  }
   syncMode();
 
   function collect() {
@@ -322,21 +268,12 @@ export function buildForm(hull, library) {
     let craft;
     let label0;
     if (modeHull.checked) {
-      const loading = { water };
-      if (byDraft.checked) {
-        const r = num(draftF, "Draft");
-        if ("err" in r) return null;
-        if (r.v !== null) loading.draft_m = r.v;
-      } else {
-        const r = num(dispF, "Displacement");
-        if ("err" in r) return null;
-        if (r.v !== null) loading.displacement_kg = r.v * dispScale;
+      const ld = card.read();
+      if (!ld) {
+        api_.revealErrors();
+        return null;
       }
-      for (const [f, k, label] of [[kgF, "KG_m", "KG"], [lcgF, "LCG_m", "LCG"]]) {
-        const r = num(f, label);
-        if ("err" in r) return null;
-        if (r.v !== null) loading[k] = r.v; // a missing KG: the API names the field
-      }
+      const { loading } = ld;
       craft = { hull_id: hull.id, loading };
       label0 = hull.name || `hull ${hull.id}`;
     } else {
@@ -394,10 +331,7 @@ export function buildForm(hull, library) {
     if (!c) return;
     if (c.hull_id !== null && c.hull_id !== undefined && c.loading) {
       modeHull.checked = true;
-      if (presetF) presetF.querySelector("select").value = "";
-      presetNote.textContent = "";
-      fillLoading(c.loading);
-      if (c.loading.water) inp(waterF).value = c.loading.water;
+      card.fill(c.loading, c.loading.water);
     } else if (isNum(c.displacement_kg)) {
       modeDirect.checked = true;
       inp(dispD).value = inputValue(c.displacement_kg / dispScale);
@@ -425,7 +359,7 @@ export function buildForm(hull, library) {
     },
     resolver(fieldName) {
       const f = String(fieldName || "");
-      if (/^(params\.)?(cases\.0\.)?loading$/.test(f)) return byDraft.checked ? draftF : dispF;
+      if (/^(params\.)?(cases\.0\.)?loading$/.test(f)) return card.field("draft_m");
       if (/^params\.cases\.(\d+)\.loading$/.test(f)) {
         const k = Number(/cases\.(\d+)/.exec(f)[1]);
         return rows[k - 1] ? rows[k - 1].valF : null;
