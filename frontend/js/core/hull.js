@@ -50,3 +50,12 @@ export function presetsOf(hull) {
   const lc = hull && hull.metadata && hull.metadata.loading_conditions;
   return Array.isArray(lc) ? lc.filter((c) => c && typeof c === "object") : [];
 }
+
+/** The breadcrumbs of an analysis page of ``hull``: library > hull > ``title``. */
+export function hullCrumbs(ctx, hull, title) {
+  ctx.setCrumbs([
+    { text: "Hull library", href: "#/hulls" },
+    { text: hull.name || hull.id, href: `#/hulls/${encodeURIComponent(hull.id)}` },
+    { text: title },
+  ]);
+}

@@ -384,3 +384,15 @@ export function metadataKG(hull) {
 export function escapeHtml(s) {
   return String(s).replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]);
 }
+
+/** "0, 0.2 0.3" -> {list} or {err}. */
+export function parseList(text, what) {
+  const toks = String(text || "").split(/[\s,;]+/).filter(Boolean);
+  const list = [];
+  for (const t of toks) {
+    const v = Number(t);
+    if (!Number.isFinite(v)) return { err: `${what}: not a number: '${t}'` };
+    list.push(v);
+  }
+  return { list };
+}

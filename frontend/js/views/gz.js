@@ -10,7 +10,7 @@ import {
 } from "../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../core/plots.js";
 import { jobRunner, progressBox } from "../core/jobs.js";
-import { headerCard, sectionsOf } from "../core/hull.js";
+import { headerCard, sectionsOf, hullCrumbs } from "../core/hull.js";
 import { loadingCard } from "../forms/loading.js";
 
 export const NAME = "gz";
@@ -26,11 +26,7 @@ const EQ_ORDER = ["draft_m", "trim_deg", "displacement_kg", "KG_m", "LCG_m", "GM
 export async function render(root, params, ctx) {
   const hull = await api.getHull(params.id);
   if (!ctx.isCurrent()) return null;
-  ctx.setCrumbs([
-    { text: "Hull library", href: "#/hulls" },
-    { text: hull.name || hull.id, href: `#/hulls/${encodeURIComponent(hull.id)}` },
-    { text: "Stability" },
-  ]);
+  hullCrumbs(ctx, hull, "Stability");
   const p = particulars(hull);
   const secs = sectionsOf(hull);
   const xs = secs.map((s) => s.x);

@@ -11,7 +11,7 @@
 import { api, asList } from "../../core/api.js";
 import { h } from "../../core/ui.js";
 import { jobRunner, progressBox } from "../../core/jobs.js";
-import { headerCard } from "../../core/hull.js";
+import { headerCard, hullCrumbs } from "../../core/hull.js";
 import { buildForm } from "./form.js";
 import { renderResult } from "./result.js";
 
@@ -23,11 +23,7 @@ export async function render(root, params, ctx) {
     api.listHulls().then((b) => asList(b, "hulls")).catch(() => []),
   ]);
   if (!ctx.isCurrent()) return null;
-  ctx.setCrumbs([
-    { text: "Hull library", href: "#/hulls" },
-    { text: hull.name || hull.id, href: `#/hulls/${encodeURIComponent(hull.id)}` },
-    { text: "Resistance" },
-  ]);
+  hullCrumbs(ctx, hull, "Resistance");
 
   const form = buildForm(hull, library);
   const results = h("div", { id: "res-results", class: "stack" },

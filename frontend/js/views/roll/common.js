@@ -94,18 +94,7 @@ export function geometry(hull) {
 
 // ---------- small form helpers ----------
 
-
-/** "0, 0.2 0.3" -> {list} or {err}. */
-export function parseList(text, what) {
-  const toks = String(text || "").split(/[\s,;]+/).filter(Boolean);
-  const list = [];
-  for (const t of toks) {
-    const v = Number(t);
-    if (!Number.isFinite(v)) return { err: `${what}: not a number: '${t}'` };
-    list.push(v);
-  }
-  return { list };
-}
+export { parseList } from "../../core/ui.js";
 
 /** Read a numeric input: {v} (null when empty) or {err} (the message is put under the field). */
 export function readNum(f, label, { required = false } = {}) {
@@ -410,4 +399,13 @@ export function submitOn(form, collect, runner) {
     const body = collect();
     if (body) runner().submit(body);
   });
+}
+
+/** A card's request {kind, params}, or null with the section's errors revealed. */
+export function collected(ok, section, kind, params) {
+  if (!ok) {
+    revealErrors(section);
+    return null;
+  }
+  return { kind, params };
 }

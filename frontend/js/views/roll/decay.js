@@ -3,7 +3,7 @@
 import { h, fmt, field, selectField, clearErrors, markField, inputValue, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, tracesCsv } from "../../core/plots.js";
 import { KNOT } from "../../core/units.js";
-import { RAD, arr, inp, revealErrors, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, rollCase, summaryBox, modelInfo, readNumsInto, readSpeedInto, submitOn } from "./common.js";
+import { RAD, arr, inp, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, rollCase, summaryBox, modelInfo, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
 
 // ---------- roll decay ----------
 
@@ -29,11 +29,7 @@ export function buildDecay(shared) {
     const params = { ...(base || {}), model: inp(modelF).value };
     if (!readSpeedInto(speed, params)) ok = false;
     if (!readNumsInto(params, [[phi0F, "initial_roll_deg", "Initial heel"], [durF, "duration_s", "Duration"], [dtF, "dt_s", "Time step"]])) ok = false;
-    if (!ok) {
-      revealErrors(section);
-      return null;
-    }
-    return { kind: "roll_decay", params };
+    return collected(ok, section, "roll_decay", params);
   }
   submitOn(form, collect, () => a);
   function fill(p) {

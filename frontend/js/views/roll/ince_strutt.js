@@ -2,7 +2,7 @@
 
 import { h, fmt, field, selectField, clearErrors, markField, numVal, inputValue, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
-import { arr, inp, r3, revealErrors, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, rollCase, badge, numValOf, readNumsInto, readSpeedInto, submitOn } from "./common.js";
+import { arr, inp, r3, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, rollCase, badge, numValOf, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
 
 // ---------- Ince–Strutt chart ----------
 
@@ -122,11 +122,7 @@ export function buildInceStrutt(shared) {
       if (m === "none") params.c = 0;
       if (m === "none") delete params.zeta;
     }
-    if (!ok) {
-      revealErrors(section);
-      return null;
-    }
-    return { kind: "ince_strutt", params };
+    return collected(ok, section, "ince_strutt", params);
   }
   submitOn(form, collect, () => a);
   function fill(p) {

@@ -18,7 +18,7 @@
 import { api } from "../../core/api.js";
 import { h } from "../../core/ui.js";
 import { jobRunner, progressBox } from "../../core/jobs.js";
-import { headerCard } from "../../core/hull.js";
+import { headerCard, hullCrumbs } from "../../core/hull.js";
 import { remember, recall, forget, revealErrors, jobBar, geometry } from "./common.js";
 import { buildDecay } from "./decay.js";
 import { buildInceStrutt } from "./ince_strutt.js";
@@ -34,11 +34,7 @@ export const NAME = "roll";
 export async function render(root, params, ctx) {
   const hull = await api.getHull(params.id);
   if (!ctx.isCurrent()) return null;
-  ctx.setCrumbs([
-    { text: "Hull library", href: "#/hulls" },
-    { text: hull.name || hull.id, href: `#/hulls/${encodeURIComponent(hull.id)}` },
-    { text: "Roll" },
-  ]);
+  hullCrumbs(ctx, hull, "Roll");
   const geo = geometry(hull);
   const ship = buildShip(hull, geo);
   const shared = { hull, geo, ship, last: {} }; // last: the latest result per kind (for presets)

@@ -2,7 +2,7 @@
 
 import { h, fmt, DASH, field, selectField, clearErrors, markField, inputValue, isNum, particulars } from "../../core/ui.js";
 import { G } from "../../core/units.js";
-import { arr, num, inp, revealErrors, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, rollCase, badge, isScalar, colHead, cellOf, dictTable, verdictClass, readNumsInto, readSpeedInto, submitOn } from "./common.js";
+import { arr, num, inp, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, rollCase, badge, isScalar, colHead, cellOf, dictTable, verdictClass, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
 
 // ---------- IMO SGISC parametric roll ----------
 
@@ -34,11 +34,7 @@ export function buildSgisc(shared) {
     if (dm && dm.bilge_keels) params.bilge_keels = dm.bilge_keels;
     if (!readSpeedInto(speed, params)) ok = false;
     if (!readNumsInto(params, [[bkF, "bilge_keel_area_m2", "Bilge keel area"], [tphiF, "roll_period_s", "Roll period"], [lenF, "length_m", "L"], [dfullF, "full_load_draft_m", "Full-load draft"]])) ok = false;
-    if (!ok) {
-      revealErrors(section);
-      return null;
-    }
-    return { kind: "sgisc_parametric_roll", params };
+    return collected(ok, section, "sgisc_parametric_roll", params);
   }
   submitOn(form, collect, () => a);
   function fill(p) {

@@ -4,7 +4,7 @@ import { api } from "../../core/api.js";
 import { h, fmt, field, selectField, clearErrors, markField, numVal, inputValue, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { G, KNOT } from "../../core/units.js";
-import { arr, inp, r3, revealErrors, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, AXIS, rollCase, knownOmegaPhi, WAVE_TYPES, summaryBox, badge, modelInfo, modelCard, readNumsInto, readSpeedInto, submitOn } from "./common.js";
+import { arr, inp, r3, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, AXIS, rollCase, knownOmegaPhi, WAVE_TYPES, summaryBox, badge, modelInfo, modelCard, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
 
 export function buildSimulation(shared) {
   const { geo } = shared;
@@ -129,11 +129,7 @@ export function buildSimulation(shared) {
     if (!readNumsInto(params, fields)) ok = false;
     params.wave = wave;
     if (params.model === "3dof") params.radiation = inp(radF).value;
-    if (!ok) {
-      revealErrors(section);
-      return null;
-    }
-    return { kind: "roll_simulation", params };
+    return collected(ok, section, "roll_simulation", params);
   }
   submitOn(form, collect, () => a);
 

@@ -3,7 +3,7 @@
 import { h, fmt, field, selectField, clearErrors, markField, inputValue, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { G, KNOT } from "../../core/units.js";
-import { arr, num, inp, r3, revealErrors, parseList, readNum, busyOf, analysisSection, placeholder, warningsCard, rollCase, readNumsInto, submitOn } from "./common.js";
+import { arr, num, inp, r3, parseList, readNum, busyOf, analysisSection, placeholder, warningsCard, rollCase, readNumsInto, submitOn, collected } from "./common.js";
 
 // ---------- susceptibility map ----------
 
@@ -84,11 +84,7 @@ export function buildSusceptibility(shared) {
       } else if (r.list.length) params[k] = r.list.map(conv);
     }
     if (!readNumsInto(params, [[headingF, "heading_deg", "Heading"], [durF, "duration_s", "Duration"], [dtF, "dt_s", "Time step"], [phi0F, "initial_roll_deg", "Initial roll"], [stepF, "heel_step_deg", "Heel step"]])) ok = false;
-    if (!ok) {
-      revealErrors(section);
-      return null;
-    }
-    return { kind: "susceptibility_map", params };
+    return collected(ok, section, "susceptibility_map", params);
   }
   submitOn(form, collect, () => a);
   function fill(p) {

@@ -70,17 +70,7 @@ export const inp = (f) => f.querySelector("input,select");
 
 export const r3 = (v) => Number(v.toPrecision(3));
 
-/** "0, 0.2 0.3" -> {list} or {err}. */
-export function parseList(text, what) {
-  const toks = String(text || "").split(/[\s,;]+/).filter(Boolean);
-  const list = [];
-  for (const t of toks) {
-    const v = Number(t);
-    if (!Number.isFinite(v)) return { err: `${what}: not a number: '${t}'` };
-    list.push(v);
-  }
-  return { list };
-}
+export { parseList } from "../../core/ui.js";
 
 // ---------- shared result helpers ----------
 

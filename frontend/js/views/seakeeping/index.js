@@ -15,7 +15,7 @@ import { api } from "../../core/api.js";
 import { h, fmt, isNum } from "../../core/ui.js";
 import { renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { jobRunner, progressBox } from "../../core/jobs.js";
-import { headerCard } from "../../core/hull.js";
+import { headerCard, hullCrumbs } from "../../core/hull.js";
 import { G } from "../../core/units.js";
 import { geometry, halfBreadthsAt, arr, num } from "./common.js";
 import { buildForm } from "./form.js";
@@ -27,11 +27,7 @@ export const NAME = "seakeeping";
 export async function render(root, params, ctx) {
   const hull = await api.getHull(params.id);
   if (!ctx.isCurrent()) return null;
-  ctx.setCrumbs([
-    { text: "Hull library", href: "#/hulls" },
-    { text: hull.name || hull.id, href: `#/hulls/${encodeURIComponent(hull.id)}` },
-    { text: "Seakeeping" },
-  ]);
+  hullCrumbs(ctx, hull, "Seakeeping");
   const geo = geometry(hull);
   const form = buildForm(hull, geo);
 
