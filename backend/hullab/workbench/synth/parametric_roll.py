@@ -52,12 +52,10 @@ from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicSpline
 
 from ...physics.constants import G
-from ...physics.equilibrium import float_upright
-from ...physics.hydrostatics import hydrostatics
 from ...physics.stability.gz import gz_curve
 from ...physics.waves import RegularWave
-from ..kinds.roll_decay import loading_from
 from ..model import Measurement
+from .roll_ship import roll_ship
 from ...physics.errors import InputError
 
 N_CREST = 10
@@ -113,17 +111,9 @@ def _series(coef, chi: float) -> float:
 
 
 def truth(hull, conditions: dict, hidden: dict) -> Measurement:
-    loading = loading_from(conditions)
-    if loading.kxx_m is None:
-        raise InputError("conditions.loading.kxx_m", "required for roll")
-    cond = float_upright(hull, loading)
-    hs = hydrostatics(hull, cond.draft_m, cond.trim_deg, KG_m=loading.KG_fluid_m, rho=loading.rho)
-    mass = cond.volume * loading.rho
-    weight, gm = mass * G, hs.gmt_m
-    if not gm > 0:
-        raise InputError("conditions.loading.KG_m", f"GM = {gm:.4g} m is not positive")
-    I44 = mass * loading.kxx_m**2
-    w0 = math.sqrt(weight * gm / I44)
+    ship = roll_ship(hull, conditions)
+    loading, cond, hs = ship.loading, ship.condition, ship.hydrostatics
+    weight, gm, I44, w0 = ship.weight_N, ship.gm_m, ship.I44_kgm2, ship.w0_radps
     period = 2 * math.pi / w0
 
     speed = _number(conditions, "speed_mps", 0.0)

@@ -20,12 +20,9 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 from scipy.integrate import solve_ivp
 
-from ...physics.constants import G
-from ...physics.equilibrium import float_upright
-from ...physics.hydrostatics import hydrostatics
 from ...physics.stability.gz import gz_curve
-from ..kinds.roll_decay import loading_from
 from ..model import Measurement
+from .roll_ship import roll_ship
 from ...physics.errors import InputError
 
 
@@ -39,15 +36,9 @@ def _lift_b44(rho, L, B, d, Cm, KG, U):
 
 
 def truth(hull, conditions: dict, hidden: dict) -> Measurement:
-    loading = loading_from(conditions)
-    if loading.kxx_m is None:
-        raise InputError("conditions.loading.kxx_m", "required for roll")
-    cond = float_upright(hull, loading)
-    hs = hydrostatics(hull, cond.draft_m, cond.trim_deg, KG_m=loading.KG_fluid_m, rho=loading.rho)
-    mass = cond.volume * loading.rho
-    weight, gm = mass * G, hs.gmt_m
-    I44 = mass * loading.kxx_m**2
-    w0 = math.sqrt(weight * gm / I44)
+    ship = roll_ship(hull, conditions)
+    loading, cond, hs = ship.loading, ship.condition, ship.hydrostatics
+    weight, gm, I44, w0 = ship.weight_N, ship.gm_m, ship.I44_kgm2, ship.w0_radps
     period = 2 * math.pi / w0
     zeta = float(conditions.get("linear_damping_ratio", 0.03))
     phi_start = math.radians(float(conditions.get("initial_roll_deg", 15.0)))
