@@ -2,7 +2,7 @@
 
 import { h, fmt, field, selectField, clearErrors, showErrors, numVal, particulars, metadataKG, inputValue, isNum } from "../../core/ui.js";
 import { sectionsOf, displacementUnit, presetsOf } from "../../core/hull.js";
-import { G, KNOT } from "../../core/units.js";
+import { fnToMps, mpsToFn, KNOT } from "../../core/units.js";
 import { loadingCard } from "../../forms/loading.js";
 import { MAX_SPEEDS, CASE_COLORS, SPEED_UNITS, uid, inp, num } from "./common.js";
 
@@ -217,14 +217,14 @@ export function buildForm(hull, library) {
     const hi = lst[lst.length - 1];
     const range = (x, y, d) => (x === y ? fmt(x, { sig: d }) : `${fmt(x, { sig: d })}–${fmt(y, { sig: d })}`);
     let other = "";
-    const toMps = (v) => (unit === "kn" ? v * KNOT : unit === "mps" ? v : isNum(Lw) && Lw > 0 ? v * Math.sqrt(G * Lw) : null);
+    const toMps = (v) => (unit === "kn" ? v * KNOT : unit === "mps" ? v : isNum(Lw) && Lw > 0 ? fnToMps(v, Lw) : null);
     const mLo = toMps(lo);
     const mHi = toMps(hi);
     if (isNum(mLo) && isNum(mHi)) {
       const bits = [];
       if (unit !== "kn") bits.push(`${range(mLo / KNOT, mHi / KNOT, 3)} kn`);
       if (unit !== "mps") bits.push(`${range(mLo, mHi, 3)} m/s`);
-      if (unit !== "fr" && isNum(Lw) && Lw > 0) bits.push(`Fn ${range(mLo / Math.sqrt(G * Lw), mHi / Math.sqrt(G * Lw), 3)}`);
+      if (unit !== "fr" && isNum(Lw) && Lw > 0) bits.push(`Fn ${range(mpsToFn(mLo, Lw), mpsToFn(mHi, Lw), 3)}`);
       other = ` ≈ ${bits.join(", ")}${isNum(Lw) ? ` (L = ${fmt(Lw)} m)` : ""}`;
     } else if (unit === "fr") {
       other = " — give the waterline length for Froude numbers";
@@ -237,7 +237,7 @@ export function buildForm(hull, library) {
   inp(unitF).addEventListener("change", () => {
     const u = inp(unitF).value;
     const Lw = currentLength();
-    const k = (x) => (x === "kn" ? KNOT : x === "mps" ? 1 : isNum(Lw) && Lw > 0 ? Math.sqrt(G * Lw) : null);
+    const k = (x) => (x === "kn" ? KNOT : x === "mps" ? 1 : isNum(Lw) && Lw > 0 ? fnToMps(1, Lw) : null);
     const f0 = k(lastUnit);
     const f1 = k(u);
     if (isNum(f0) && isNum(f1)) {

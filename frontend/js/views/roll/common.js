@@ -5,7 +5,7 @@ import { api } from "../../core/api.js";
 import { h, fmt, DASH, field, markField, numVal, inputValue, isNum, designDraft, particulars } from "../../core/ui.js";
 import { COLORS } from "../../core/plots.js";
 import { sectionsOf } from "../../core/hull.js";
-import { G, KNOT } from "../../core/units.js";
+import { mpsToFn, KNOT } from "../../core/units.js";
 
 export const RAD = 180 / Math.PI;
 
@@ -149,7 +149,7 @@ export function speedField({ id, fieldName, label = "Speed", mps = 0, L, unit = 
   };
   function update() {
     const v = api_.mps();
-    const fn = isNum(v) && isNum(L) && L > 0 ? v / Math.sqrt(G * L) : null;
+    const fn = isNum(v) && isNum(L) && L > 0 ? mpsToFn(v, L) : null;
     const other = sel.value === "kn" ? `${fmt(v, { sig: 4 })} m/s` : `${fmt(v / KNOT, { sig: 4 })} kn`;
     hintEl.textContent = isNum(v) ? `= ${other}${isNum(fn) ? ` · Fn ${fmt(fn, { sig: 3 })}` : ""}${hint ? ` · ${hint}` : ""}` : hint;
   }

@@ -1,7 +1,7 @@
 // sgisc_parametric_roll: the IMO MSC.1/Circ.1627 parametric-roll criteria, levels 1 and 2.
 
 import { h, fmt, DASH, field, selectField, clearErrors, markField, inputValue, isNum, particulars } from "../../core/ui.js";
-import { G } from "../../core/units.js";
+import { fnToMps } from "../../core/units.js";
 import { arr, num, inp, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, rollCase, badge, isScalar, colHead, cellOf, dictTable, verdictClass, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
 
 // ---------- IMO SGISC parametric roll ----------
@@ -9,7 +9,7 @@ import { arr, num, inp, readNum, speedField, busyOf, analysisSection, placeholde
 export function buildSgisc(shared) {
   const { geo } = shared;
   const L = geo.L;
-  const speed = speedField({ id: "rl-sg-speed", fieldName: "params.speed_mps", mps: isNum(L) ? 0.2 * Math.sqrt(G * L) : 0, L, unit: geo.model ? "mps" : "kn", hint: "service speed Vs" });
+  const speed = speedField({ id: "rl-sg-speed", fieldName: "params.speed_mps", mps: isNum(L) ? fnToMps(0.2, L) : 0, L, unit: geo.model ? "mps" : "kn", hint: "service speed Vs" });
   const bkF = field({ label: "Bilge keel area Ak (total)", unit: "m²", name: "bilge_keel_area_m2", id: "rl-sg-bk", field: "params.bilge_keel_area_m2", value: "0", min: 0, hint: "Both keels; 0 if none." });
   const sharp = h("input", { type: "checkbox", id: "rl-sg-sharp" });
   const sharpF = h("div", { class: "field check", "data-field": "params.sharp_bilge" }, h("label", { class: "rl-check" }, sharp, "Sharp bilge (R_PR = 1.87)"));

@@ -3,7 +3,7 @@
 import { api } from "../../core/api.js";
 import { h, fmt, field, selectField, clearErrors, markField, numVal, inputValue, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
-import { G, KNOT } from "../../core/units.js";
+import { fnToMps, waveLength, wavePeriod, KNOT } from "../../core/units.js";
 import { arr, inp, r3, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, AXIS, rollCase, knownOmegaPhi, WAVE_TYPES, summaryBox, badge, modelInfo, modelCard, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
 
 export function buildSimulation(shared) {
@@ -19,7 +19,7 @@ export function buildSimulation(shared) {
   const lamF = field({ label: "Wave length λ", unit: "m", name: "length_m", id: "rl-sim-wave-len", field: "params.wave.length_m", min: 0, value: isNum(L) ? inputValue(r3(L)) : "" });
   const waveHint = h("div", { class: "hint rl-wide", id: "rl-sim-wave-hint" });
   const hsF = field({ label: "Hs significant height", unit: "m", name: "Hs_m", id: "rl-sim-hs", field: "params.wave.Hs_m", min: 0, value: isNum(L) ? inputValue(r3(0.034 * L)) : "" });
-  const tpF = field({ label: "Tp peak period", unit: "s", name: "Tp_s", id: "rl-sim-tp", field: "params.wave.Tp_s", min: 0, value: isNum(L) ? inputValue(r3(Math.sqrt((2 * Math.PI * L) / G))) : "" });
+  const tpF = field({ label: "Tp peak period", unit: "s", name: "Tp_s", id: "rl-sim-tp", field: "params.wave.Tp_s", min: 0, value: isNum(L) ? inputValue(r3(wavePeriod(L))) : "" });
   const gammaF = field({ label: "γ peak enhancement", name: "gamma", id: "rl-sim-gamma", field: "params.wave.gamma", value: "3.3", min: 1, max: 10 });
   const seedF = field({ label: "Random seed", name: "seed", id: "rl-sim-seed", field: "params.wave.seed", value: "0", min: 0, step: "1", hint: "Same seed, same sea." });
   const regularBox = h("div", { class: "row three rl-wave-regular" }, hF, lamF, h("div", {}));
@@ -70,7 +70,7 @@ export function buildSimulation(shared) {
       }).catch(() => { if (asked === hintSeq) waveHint.textContent = ""; });
     } else if (t === "jonswap") {
       const Tp = numVal(inp(tpF));
-      waveHint.textContent = isNum(Tp) && Tp > 0 ? `Peak wave length gTp²/2π = ${fmt((G * Tp * Tp) / (2 * Math.PI), { sig: 4 })} m${isNum(L) ? ` = ${fmt((G * Tp * Tp) / (2 * Math.PI * L), { sig: 3 })} L` : ""}; the 1-DOF model uses Grim's effective wave of length L.` : "";
+      waveHint.textContent = isNum(Tp) && Tp > 0 ? `Peak wave length gTp²/2π = ${fmt(waveLength(2 * Math.PI / Tp), { sig: 4 })} m${isNum(L) ? ` = ${fmt(waveLength(2 * Math.PI / Tp) / L, { sig: 3 })} L` : ""}; the 1-DOF model uses Grim's effective wave of length L.` : "";
     } else {
       waveHint.textContent = "";
     }
@@ -108,7 +108,7 @@ export function buildSimulation(shared) {
       presetNote.textContent = `Speed for ωe = 2ωφ with ${op.how}.`;
     } else {
       // Seed 001: 17 kn on the 275 m ship (Fn 0.168), where its roll builds up.
-      speed.set(0.1684 * Math.sqrt(G * L));
+      speed.set(fnToMps(0.1684, L));
       presetNote.textContent = op
         ? `ωe = 2ωφ is not reachable in head seas on λ = L (${op.how}); the seed's Fn 0.168 is used.`
         : "Seed 001's Fn 0.168 (17 kn on the 275 m ship); run a roll decay first to set the speed for ωe = 2ωφ exactly.";

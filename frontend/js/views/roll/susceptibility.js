@@ -2,7 +2,7 @@
 
 import { h, fmt, field, selectField, clearErrors, markField, inputValue, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
-import { G, KNOT } from "../../core/units.js";
+import { fnToMps, mpsToFn, waveLength, waveOmega, KNOT } from "../../core/units.js";
 import { arr, num, inp, r3, parseList, readNum, busyOf, analysisSection, placeholder, warningsCard, rollCase, readNumsInto, submitOn, collected } from "./common.js";
 
 // ---------- susceptibility map ----------
@@ -12,7 +12,7 @@ export function buildSusceptibility(shared) {
   const L = geo.L;
   const unit0 = geo.model ? "mps" : "kn";
   const fnList = [0, 0.04, 0.08, 0.12, 0.16, 0.2];
-  const speeds0 = unit0 === "kn" ? [0, 4, 8, 12, 16, 20] : fnList.map((f) => r3(f * Math.sqrt(G * (L || 1))));
+  const speeds0 = unit0 === "kn" ? [0, 4, 8, 12, 16, 20] : fnList.map((f) => r3(fnToMps(f, L || 1)));
   const headingF = field({ label: "Wave heading β", unit: "deg", name: "heading_deg", id: "rl-sm-heading", field: "params.heading_deg", value: "180", min: -360, max: 360, hint: "180 head, 0 following seas" });
   const unitF = selectField({ label: "Speeds in", name: "speed_unit", id: "rl-sm-speed-unit", options: [["kn", "knots"], ["mps", "m/s"]], value: unit0 });
   const speedsF = field({ label: "Speeds", name: "speeds", id: "rl-sm-speeds", field: "params.speeds_mps", type: "text", value: speeds0.join(", "), inputAttrs: { autocomplete: "off", spellcheck: "false" }, hint: " " });
@@ -39,11 +39,11 @@ export function buildSusceptibility(shared) {
     const { s, hh, x } = lists();
     const xAx = inp(xAxisF).value;
     const sh = speedsF.querySelector(".hint");
-    sh.textContent = s.err ? "Comma-separated, increasing." : (isNum(L) ? `Fn ${s.list.map((v) => fmt(toMps(v) / Math.sqrt(G * L), { sig: 2 })).join(", ")}` : "");
+    sh.textContent = s.err ? "Comma-separated, increasing." : (isNum(L) ? `Fn ${s.list.map((v) => fmt(mpsToFn(toMps(v), L), { sig: 2 })).join(", ")}` : "");
     const xh = xF.querySelector(".hint");
     if (x.err || !x.list.length || !isNum(L)) xh.textContent = "Comma-separated, increasing.";
     else if (xAx === "lambda_over_L") xh.textContent = `λ = ${x.list.map((v) => fmt(v * L, { sig: 3 })).join(", ")} m`;
-    else xh.textContent = `λ/L = ${x.list.map((w) => fmt((2 * Math.PI * G) / (w * w * L), { sig: 3 })).join(", ")}`;
+    else xh.textContent = `λ/L = ${x.list.map((w) => fmt(waveLength(w) / L, { sig: 3 })).join(", ")}`;
     if (!s.err && !hh.err && !x.err) {
       const n = s.list.length * hh.list.length * x.list.length;
       countHint.textContent = `${n} simulations in ${hh.list.length * x.list.length} parts (one restoring table per height and wave)${n > 2000 ? " — more than the 2,000 allowed" : ""}.`;
@@ -64,7 +64,7 @@ export function buildSusceptibility(shared) {
     const r = parseList(inp(xF).value, "x");
     if (m !== lastX && !r.err && isNum(L) && r.list.every((v) => v > 0)) {
       // λ/L and ω run opposite ways: keep the list increasing.
-      const conv = m === "omega_radps" ? (v) => Math.sqrt((2 * Math.PI * G) / (v * L)) : (w) => (2 * Math.PI * G) / (w * w * L);
+      const conv = m === "omega_radps" ? (v) => waveOmega(v * L) : (w) => waveLength(w) / L;
       inp(xF).value = r.list.map((v) => inputValue(r3(conv(v)))).reverse().join(", ");
     }
     lastX = m;

@@ -4,7 +4,7 @@
 import { api } from "../../core/api.js";
 import { h, fmt, particulars, inputValue, isNum, designDraft } from "../../core/ui.js";
 import { sectionsOf } from "../../core/hull.js";
-import { G } from "../../core/units.js";
+import { mpsToFn } from "../../core/units.js";
 
 export const MAX_SPEEDS = 20; // the rao kind's limit
 
@@ -118,6 +118,6 @@ export function conventionsBlock(conv) {
 export const hdg = (d) => `${inputValue(d)}°`;
 
 export function speedLabel(u, L) {
-  const fn = isNum(L) && L > 0 ? u / Math.sqrt(G * L) : null;
+  const fn = isNum(L) && L > 0 ? mpsToFn(u, L) : null;
   return isNum(fn) ? `Fn ${fmt(fn, { sig: 3 })} (${fmt(u, { sig: 3 })} m/s)` : `${fmt(u, { sig: 3 })} m/s`;
 }

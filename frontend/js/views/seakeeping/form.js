@@ -3,7 +3,7 @@
 
 import { h, fmt, field, selectField, clearErrors, showErrors, numVal, inputValue, isNum } from "../../core/ui.js";
 import { loadingCard } from "../../forms/loading.js";
-import { G, KNOT } from "../../core/units.js";
+import { fnToMps, mpsToFn, waveLength, waveOmega, G, KNOT } from "../../core/units.js";
 import { MAX_SPEEDS, MAX_OMEGAS, MAX_POINTS, MAX_GRID, HEADINGS, SEA_PRESETS, SPECTRA, SPEED_UNITS, inp, r3, parseList, num } from "./common.js";
 
 export function buildForm(hull, geo) {
@@ -188,8 +188,8 @@ export function buildForm(hull, geo) {
   modeMsi.addEventListener("click", () => setMode("msi"));
 
   // Speeds: unit conversions for the hint and the API (which takes m/s).
-  const toMps = (v, unit) => (unit === "kn" ? v * KNOT : unit === "mps" ? v : v * Math.sqrt(G * L));
-  const fromMps = (v, unit) => (unit === "kn" ? v / KNOT : unit === "mps" ? v : v / Math.sqrt(G * L));
+  const toMps = (v, unit) => (unit === "kn" ? v * KNOT : unit === "mps" ? v : fnToMps(v, L));
+  const fromMps = (v, unit) => (unit === "kn" ? v / KNOT : unit === "mps" ? v : mpsToFn(v, L));
   function speedsMps() {
     const unit = inp(speedUnitF).value;
     const r = parseList(inp(speedsF).value, "Speeds");
@@ -206,7 +206,7 @@ export function buildForm(hull, geo) {
     const bits = [];
     if (unit !== "mps") bits.push(`${f(mps)} m/s`);
     if (unit !== "kn") bits.push(`${f(mps.map((v) => v / KNOT))} kn`);
-    if (unit !== "fr") bits.push(`Fn ${f(mps.map((v) => v / Math.sqrt(G * L)))}`);
+    if (unit !== "fr") bits.push(`Fn ${f(mps.map((v) => mpsToFn(v, L)))}`);
     return `= ${bits.join(" = ")} (Fn on L = ${fmt(L)} m)`;
   }
   function updateSpeedHint() {
@@ -234,8 +234,8 @@ export function buildForm(hull, geo) {
   });
 
   // Frequencies: ω range or λ/L range (sent as an ω range, evenly spaced in ω).
-  const lamOf = (w) => (2 * Math.PI * G) / (w * w * L);
-  const omegaOf = (lam) => Math.sqrt((2 * Math.PI * G) / (lam * L));
+  const lamOf = (w) => waveLength(w) / L;
+  const omegaOf = (lam) => waveOmega(lam * L);
   function omegaRange() {
     const a = numVal(inp(fMinF));
     const b = numVal(inp(fMaxF));

@@ -2,7 +2,7 @@
 
 import { h, fmt, isNum, escapeHtml } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
-import { G } from "../../core/units.js";
+import { mpsToFn, waveLength } from "../../core/units.js";
 import { arr, num, toolbar, links, warningsCard, addWarning, conventionsBlock, hdg, speedLabel } from "./common.js";
 
 const HEADING_COLORS = { 180: COLORS.main, 135: COLORS.trough, 90: COLORS.aft, 45: COLORS.accent, 0: COLORS.crest };
@@ -31,7 +31,7 @@ export function renderRao(res, jobId, job, geo) {
   const L = geo.L;
   const responses = arr(res.responses);
   const omega = arr(res.omega_radps);
-  const lambdaL = arr(res.wave_length_m).length ? arr(res.wave_length_m).map((l) => (isNum(l) ? l / L : null)) : omega.map((w) => (2 * Math.PI * G) / (w * w * L));
+  const lambdaL = arr(res.wave_length_m).length ? arr(res.wave_length_m).map((l) => (isNum(l) ? l / L : null)) : omega.map((w) => waveLength(w) / L);
   const speeds = [...new Set(responses.map((r) => r.speed_mps))].sort((a, b) => a - b);
   const headings = [...new Set(responses.map((r) => r.heading_deg))].sort((a, b) => b - a);
   let extra = 0;
@@ -113,7 +113,7 @@ export function renderRao(res, jobId, job, geo) {
     card.setCsv(any ? () => ({
       filename: `rao_${mode}.csv`,
       text: toCsv(["speed_mps", "froude_number", "heading_deg", "omega_radps", "omega_e_radps", "wave_length_over_L", `${mode}_amplitude`, `${mode}_phase_deg`],
-        responses.filter((r) => r[mode]).flatMap((r) => omega.map((w, i) => [r.speed_mps, isNum(L) ? r.speed_mps / Math.sqrt(G * L) : "", r.heading_deg, w, arr(r.omega_e_radps)[i], lambdaL[i], arr(r[mode])[i], arr(r[`${mode}_phase_deg`])[i]]))),
+        responses.filter((r) => r[mode]).flatMap((r) => omega.map((w, i) => [r.speed_mps, isNum(L) ? mpsToFn(r.speed_mps, L) : "", r.heading_deg, w, arr(r.omega_e_radps)[i], lambdaL[i], arr(r[mode])[i], arr(r[`${mode}_phase_deg`])[i]]))),
     }) : null);
     return renderPlot(card.plotEl, traces, layout);
   }
