@@ -25,18 +25,21 @@ export const POLL_MS = 300;
  * view's cleanup (stops polling, purges the plots).
  */
 export function jobRunner({ ctx, form, results, progress, route, render, onErrors = null, unstaleOnSubmitError = false, pollMs = POLL_MS }) {
-  const state = { alive: true, polling: null, abort: null, plots: [] };
+  const state = { alive: true, run: null, plots: [] };
 
   const errorsToForm = (err) => {
     showErrors(form.el, err, form.resolver);
     if (onErrors) onErrors(err);
   };
 
+  /** Stop following the current job (its pending request aborted, its next tick cancelled). */
   function stop() {
-    if (state.polling) clearTimeout(state.polling);
-    state.polling = null;
-    if (state.abort) state.abort.abort();
-    state.abort = null;
+    const run = state.run;
+    state.run = null;
+    if (!run) return;
+    run.alive = false;
+    run.timers.forEach(clearTimeout);
+    run.aborts.forEach((a) => a.abort());
   }
 
   async function submit(body) {
@@ -63,34 +66,29 @@ export function jobRunner({ ctx, form, results, progress, route, render, onError
   }
 
   async function poll(jobId, reused, { fill = false } = {}) {
-    let job;
-    try {
-      state.abort = new AbortController();
-      job = await api.getJob(jobId, { signal: state.abort.signal });
-    } catch (e) {
-      if (e.name === "AbortError" || !state.alive) return;
-      form.busy(false);
-      progress.fail(`Cannot read job ${jobId}: ${e.detail || e.message}`);
-      return;
-    }
-    if (!state.alive) return;
-    if (fill && job.params) form.fill(job.params);
-    const st = job.status;
-    if (st === "succeeded") {
+    stop();
+    const run = { alive: true, aborts: new Set(), timers: new Set() };
+    state.run = run;
+    let filled = !fill;
+    const job = await pollJob(jobId, progress, run, {
+      pollMs,
+      onTick: (j) => {
+        if (!filled && j.params) form.fill(j.params);
+        filled = true;
+      },
+    });
+    if (!job || !run.alive || !state.alive) return;
+    state.run = null;
+    form.busy(false);
+    if (job.unreachable) return; // pollJob said why in the progress box
+    if (job.status === "succeeded") {
       progress.done(reused ? "Done (stored result reused)." : (job.message || "Done."));
-      form.busy(false);
       await showResult(job, jobId);
       return;
     }
-    if (st === "failed") {
-      form.busy(false);
-      const err = jobError(job);
-      progress.fail(`The job failed: ${err.detail}`);
-      errorsToForm(err);
-      return;
-    }
-    progress.show(st, job.progress, job.message);
-    state.polling = setTimeout(() => poll(jobId, reused), pollMs);
+    const err = jobError(job);
+    progress.fail(`The job failed: ${err.detail}`);
+    errorsToForm(err);
   }
 
   async function showResult(job, jobId) {
@@ -160,9 +158,11 @@ function statusText(s) {
   return { queued: "Queued", running: "Running", succeeded: "Finished", failed: "Failed" }[s] || (s ? s[0].toUpperCase() + s.slice(1) : "");
 }
 
-/** Poll one job until it ends (the study pages: several jobs per page, each with its own
- * progress box); resolves with the job, or null once ``state.alive`` is false. */
-export function pollJob(jobId, progress, state, { onTick } = {}) {
+/** Poll one job until it ends; resolves with the job, or null once ``state.alive`` is false
+ * (``state``: {alive, aborts: Set, timers: Set}, so that its owner can stop it). The progress box
+ * shows the status, the fraction done and the job's message (fanned-out jobs: parts done of total).
+ * A job that cannot be read resolves as {status: "failed", unreachable: true, error}. */
+export function pollJob(jobId, progress, state, { onTick, pollMs = POLL_MS } = {}) {
   return new Promise((resolve) => {
     const tick = async () => {
       if (!state.alive) return resolve(null);
@@ -175,7 +175,7 @@ export function pollJob(jobId, progress, state, { onTick } = {}) {
         state.aborts.delete(ac);
         if (e.name === "AbortError" || !state.alive) return resolve(null);
         progress.fail(`Cannot read job ${jobId}: ${e.detail || e.message}`);
-        return resolve({ status: "failed", error: e.detail || e.message });
+        return resolve({ status: "failed", unreachable: true, error: e.detail || e.message });
       }
       state.aborts.delete(ac);
       if (!state.alive) return resolve(null);
@@ -183,14 +183,14 @@ export function pollJob(jobId, progress, state, { onTick } = {}) {
       if (job.status === "succeeded" || job.status === "failed") return resolve(job);
       const parts = job.parts;
       if (parts && parts.total) {
-        progress.show(job.status, parts.done / parts.total, `${parts.done} of ${parts.total} parts`);
+        progress.show(job.status, parts.done / parts.total, job.message || `${parts.done} of ${parts.total} parts`);
       } else {
         progress.show(job.status, job.progress, job.message);
       }
       const t = setTimeout(() => {
         state.timers.delete(t);
         tick();
-      }, POLL_MS);
+      }, pollMs);
       state.timers.add(t);
     };
     tick();
