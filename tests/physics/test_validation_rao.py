@@ -215,3 +215,20 @@ def test_bad_conditions_name_the_field(change, message):
     w = np.linspace(2.0, 6.0, 10)
     with pytest.raises(ValueError, match=message.replace(".", r"\.")):
         model_for("rao").prepare(wigley_demo(), cond, Measurement("rao", "omega_radps", "rao", w, np.ones_like(w)))
+
+
+def test_an_addition_stuck_in_a_local_minimum_is_refitted():
+    """A roll RAO whose added inertia (a44 x 1.645) moves the peak well below the base model's: a
+    warm-started fit of the added inertia stops in a local minimum worse than the base (the
+    seed-2 self-check case, 1.8 % white noise). An addition contains the model it extends, so
+    moves.fit_move refits it from spread starts: the addition ranks first, significant, with
+    a44_scale within 10 % of the truth and less residual than the base (reference: the hidden
+    value; the base fit's RSS)."""
+    cond = _conditions("ship", "roll", heading=90.0)
+    m = _synth("ship", json.dumps(cond, sort_keys=True), json.dumps({INERTIA: {"a44_scale": 1.6454560789609112}}),
+               0.01797112183172298, 22564072)
+    *_, d = _diagnose("ship", cond, m)
+    add = next(r for r in d["moves"] if r["move"] == "add" and r["add"] == [INERTIA])
+    assert add["significant"] and not add["worse_fit"], add
+    assert d["recommendation"]["add"] == [INERTIA]
+    assert add["fitted"]["a44_scale"] == pytest.approx(1.645, rel=0.1)

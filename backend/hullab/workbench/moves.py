@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .catalog import EFFECTS, get_effect
-from .fitting import FitResult, fit
+from .fitting import FitResult, fit, parameters_for
 from .model import KindModel
 
 
@@ -76,7 +76,26 @@ def first_moves(model: KindModel, prep, current: tuple[str, ...]) -> list[Move]:
 REVISIT_STEPS = 60
 
 
+#: Where an addition is refitted from when its first fit ends worse than the model without it: its
+#: new parameters at these fractions of their ranges (the others at the current optimum).
+SPREAD_STARTS = (0.15, 0.5, 0.85)
+
+
 def fit_move(model: KindModel, prep, current: FitResult, move: Move) -> FitResult:
-    """Refit the configuration after ``move``, starting from the current fitted values."""
+    """Refit the configuration after ``move``, starting from the current fitted values.
+
+    An addition contains the current model (its effect at the neutral value reproduces the current
+    fit), so an addition that ends with a larger residual has stopped in a local minimum (an RAO
+    whose peak the added inertia must move past the measured one, for instance): it is refitted
+    from ``SPREAD_STARTS`` of its new parameters and the best fit kept."""
     budget = {"max_nfev": REVISIT_STEPS} if move.kind in ("remove", "replace") else {}
-    return fit(model, prep, move.effects(tuple(current.effects)), start=dict(current.values), **budget)
+    effects = move.effects(tuple(current.effects))
+    res = fit(model, prep, effects, start=dict(current.values), **budget)
+    if move.kind in ("add", "joint") and res.rss > current.rss * (1 + 1e-9):
+        new = [p for p in parameters_for(model, prep, effects)[0] if p.name not in current.values]
+        for frac in SPREAD_STARTS:
+            start = {**current.values, **{p.name: p.lower + frac * (p.upper - p.lower) for p in new}}
+            alt = fit(model, prep, effects, start=start)
+            if alt.rss < res.rss:
+                res = alt
+    return res
