@@ -40,7 +40,7 @@ export function buildForm(hull, library) {
     lcgPlaceholder: "at-rest LCB", lcgHint: "From the hull origin, forward +; blank: G above the at-rest LCB.",
   });
   const hullBox = h("div", { class: "stack tight", id: "res-hull-inputs", "data-field": "params.hull_id|params.cases.0.hull_id|params.loading|params.cases.0.loading" },
-    card.el, h("div", { class: "row", id: "res-hull-water-slot" }));
+    card.el);
 
   // Direct inputs, prefilled from what the hull tells (generator parameters, design loading).
   const xs = sectionsOf(hull).map((s) => s.x);
@@ -60,6 +60,7 @@ export function buildForm(hull, library) {
     h("div", { class: "row" }, betaD, lenD),
     h("div", { class: "row", id: "res-direct-water-slot" }));
   const waterF = card.field("water");
+  const waterHome = waterF.parentElement; // the loading card's row
 
   const craftSet = h("fieldset", { class: "sub-fieldset" },
     h("legend", {}, "Craft"),
@@ -175,8 +176,8 @@ export function buildForm(hull, library) {
     const direct = modeDirect.checked;
     hullBox.hidden = direct;
     directBox.hidden = !direct;
-    // One water for the whole sweep: next to the LCG (hull) or under the direct inputs.
-    (direct ? directBox.querySelector("#res-direct-water-slot") : hullBox.querySelector("#res-hull-water-slot")).append(waterF);
+    // One water for the whole sweep: in the loading card (hull) or under the direct inputs.
+    (direct ? directBox.querySelector("#res-direct-water-slot") : waterHome).append(waterF);
     updateHint();
   };
   [modeHull, modeDirect].forEach((r) => r.addEventListener("change", syncMode));
