@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from hullab.contracts.tank import RegularWavesRequest
 from hullab.workbench.measurements import MeasurementCSVError
 from hullab.workbench.regular_waves import MOTION_COLUMNS, RunError, analyse_run, parse_run, rao_csv
 
@@ -47,8 +48,8 @@ def _curves(run, point) -> dict:
             "wave_fit": fitted(point.wave, run.wave_m), "motion_fit": fitted(point.motion, run.motion)}
 
 
-def analyse(req, heading: float, labels: list[str]) -> dict:
-    """Every run of the request (``RegularWavesRequest``) -> its RAO point (and curves)."""
+def analyse(req: RegularWavesRequest, heading: float, labels: list[str]) -> dict:
+    """Every run of the request -> its RAO point (and curves)."""
     points, curves, total = [], [], 0
     for i, (r, label) in enumerate(zip(req.runs, labels)):
         try:
