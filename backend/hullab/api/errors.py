@@ -15,7 +15,6 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from hullab.services.errors import TRANSLATED, ServiceError, translated
-from hullab.services.studies import RecordCSVError
 
 log = logging.getLogger(__name__)
 
@@ -31,10 +30,13 @@ Problem = ServiceError
 
 def problem_response(status: int, detail: str, *, title: str | None = None,
                      errors: list[tuple[str, str]] | None = None,
-                     headers: dict[str, str] | None = None) -> JSONResponse:
+                     headers: dict[str, str] | None = None, entries: list[dict] | None = None) -> JSONResponse:
+    """``entries`` (each {loc, msg, ...}) stand for ``errors`` when they say more than loc and msg."""
     body: dict = {"type": "about:blank", "title": title or HTTPStatus(status).phrase,
                   "status": status, "detail": detail}
-    if errors:
+    if entries:
+        body["errors"] = entries
+    elif errors:
         body["errors"] = [{"loc": loc, "msg": msg} for loc, msg in errors]
     return JSONResponse(body, status_code=status, media_type=PROBLEM_JSON, headers=headers)
 
@@ -63,16 +65,7 @@ async def _on_validation_error(_request: Request, exc: RequestValidationError) -
 
 async def _on_problem(_request: Request, exc: ServiceError) -> JSONResponse:
     return problem_response(exc.status, exc.detail, title=exc.title, errors=exc.errors,
-                            headers=exc.headers)
-
-
-async def _on_record_csv_error(_request: Request, exc: RecordCSVError) -> JSONResponse:
-    """422 naming the request's field, and the line and column in the file (also as separate entries)."""
-    msg = f"{exc.error.location}: {exc.error.message}"
-    body = {"type": "about:blank", "title": "Invalid measurement CSV", "status": 422,
-            "detail": f"{exc.field}: {msg}",
-            "errors": [{"loc": exc.field, "msg": msg, "line": exc.error.line, "column": exc.error.column}]}
-    return JSONResponse(body, status_code=422, media_type=PROBLEM_JSON)
+                            headers=exc.headers, entries=exc.entries)
 
 
 async def _on_translated(request: Request, exc: Exception) -> JSONResponse:
@@ -92,7 +85,6 @@ async def _on_unexpected(request: Request, exc: Exception) -> JSONResponse:
 def install_error_handlers(app: FastAPI) -> None:
     app.add_exception_handler(RequestValidationError, _on_validation_error)
     app.add_exception_handler(ServiceError, _on_problem)
-    app.add_exception_handler(RecordCSVError, _on_record_csv_error)
     for error_type in TRANSLATED:
         app.add_exception_handler(error_type, _on_translated)
     app.add_exception_handler(StarletteHTTPException, _on_http_exception)

@@ -11,6 +11,8 @@ import json
 from starlette.datastructures import FormData
 from starlette.requests import Request
 
+from hullab.services.errors import invalid
+
 from .errors import Problem
 
 #: Room for multipart boundaries and the small text fields around the file.
@@ -62,3 +64,16 @@ def parse_json_object(body: bytes) -> dict:
     if not isinstance(value, dict):
         raise Problem(422, "body: must be a JSON object", errors=[("body", "must be a JSON object")])
     return value
+
+
+def form_text(form: FormData, field: str, *, default: str | None = None, required: bool = True) -> str | None:
+    """A multipart text field, stripped; ``default`` when missing or empty, else a 422 if
+    ``required``, else None. A file part where text is expected is a 422 too."""
+    value = form.get(field)
+    if value is None or value == "":
+        if default is not None or not required:
+            return default
+        raise invalid([(field, "field required")])
+    if not isinstance(value, str):
+        raise invalid([(field, "must be a text field")])
+    return value.strip()

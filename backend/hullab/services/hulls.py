@@ -29,7 +29,7 @@ from hullab.physics.hydrostatics import hydrostatic_table, hydrostatics
 from hullab.physics.loading import Loading
 from hullab.physics.seakeeping.design_sea import design_sea
 
-from .errors import ServiceError, invalid
+from .errors import ServiceError, invalid, validation_errors
 
 log = logging.getLogger(__name__)
 
@@ -78,7 +78,7 @@ def generated(body: dict) -> tuple[Hull, str]:
     try:
         request = GenerateHullRequest.model_validate(body)
     except ValidationError as exc:
-        raise invalid([(".".join(map(str, e["loc"])) or "body", e["msg"]) for e in exc.errors()]) from None
+        raise invalid(validation_errors(exc)) from None
     if request.generator not in GENERATORS:
         raise invalid([("generator", f"unknown generator {request.generator!r}; "
                                      f"valid generators: {', '.join(sorted(GENERATORS))}")])

@@ -33,12 +33,14 @@ CSV_FIELD = "measurements_csv"
 Enqueue = Callable[[str], object]
 
 
-class RecordCSVError(Exception):
+class RecordCSVError(ServiceError):
     """A measurement CSV refused: ``field`` is the request's field holding it, ``error`` names the
-    line and column in the file."""
+    line and column in the file (also as separate entries of the problem document)."""
 
     def __init__(self, field: str, error: MeasurementCSVError):
-        super().__init__(f"{field}: {error}")
+        msg = f"{error.location}: {error.message}"
+        super().__init__(422, f"{field}: {msg}", title="Invalid measurement CSV",
+                         entries=[{"loc": field, "msg": msg, "line": error.line, "column": error.column}])
         self.field, self.error = field, error
 
 

@@ -1,6 +1,6 @@
 """Regular-wave runs as time series -> one RAO record (issue 10, part 4), as a use case: each run
 parsed, its window fitted with first harmonics, its curves thinned for plotting. Refusals name
-the run and the column (:class:`RunsRefused`)."""
+the run and the column (:func:`runs_refused`)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from hullab.contracts.tank import RegularWavesRequest
 from hullab.workbench.measurements import MeasurementCSVError
 from hullab.workbench.regular_waves import MOTION_COLUMNS, RunError, analyse_run, parse_run, rao_csv
 
-from .errors import ServiceError
+from .errors import ServiceError, refused
 
 #: Samples over all runs of one request. The analysis answers at once (the dashboard repeats it as a
 #: window is dragged): ~0.2 s for 10 runs x 6 000 samples, ~3 s at this bound (2-core machine).
@@ -19,13 +19,9 @@ MAX_TOTAL_SAMPLES = 500_000
 CURVE_POINTS = 1500
 
 
-class RunsRefused(ServiceError):
-    """422 whose ``entries`` carry, beside ``loc`` and ``msg``, the run and the CSV line and column."""
-
-    def __init__(self, entries: list[dict]):
-        super().__init__(422, "; ".join(f"{e['loc']}: {e['msg']}" for e in entries),
-                         title="Invalid regular-wave runs", errors=[(e["loc"], e["msg"]) for e in entries])
-        self.entries = entries
+def runs_refused(entries: list[dict]) -> ServiceError:
+    """422 whose entries carry, beside ``loc`` and ``msg``, the run and the CSV line and column."""
+    return refused(entries, "Invalid regular-wave runs")
 
 
 def _thin(n: int) -> np.ndarray:
@@ -55,11 +51,11 @@ def analyse(req: RegularWavesRequest, heading: float, labels: list[str]) -> dict
         try:
             run = parse_run(req.mode, label, r.csv)
         except MeasurementCSVError as exc:
-            raise RunsRefused([{"loc": f"runs.{i}.csv", "msg": f"{exc.location}: {exc.message}", "line": exc.line,
+            raise runs_refused([{"loc": f"runs.{i}.csv", "msg": f"{exc.location}: {exc.message}", "line": exc.line,
                               "column": exc.column, "run": label}]) from None
         total += run.time_s.size
         if total > MAX_TOTAL_SAMPLES:
-            raise RunsRefused([{"loc": f"runs.{i}.csv", "msg": f"the runs hold more than {MAX_TOTAL_SAMPLES} samples "
+            raise runs_refused([{"loc": f"runs.{i}.csv", "msg": f"the runs hold more than {MAX_TOTAL_SAMPLES} samples "
                               "in all; thin them or send fewer runs at a time", "run": label}])
         run.window_s = tuple(r.window_s) if r.window_s else None
         run.omega_radps = r.omega_radps
@@ -68,7 +64,7 @@ def analyse(req: RegularWavesRequest, heading: float, labels: list[str]) -> dict
                 point = analyse_run(run, req.mode, speed_mps=req.speed_mps, heading_deg=heading,
                                     probe=req.probe, loc=f"runs.{i}")
         except RunError as exc:
-            raise RunsRefused([{"loc": exc.loc, "msg": exc.reason, "run": label}]) from None
+            raise runs_refused([{"loc": exc.loc, "msg": exc.reason, "run": label}]) from None
         points.append(point)
         if req.curves:
             curves.append(_curves(run, point))

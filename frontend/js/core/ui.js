@@ -396,3 +396,9 @@ export function parseList(text, what) {
   }
   return { list };
 }
+
+/** The input (or select) of a field built by :func:`field` / :func:`selectField`. */
+export const inp = (f) => f.querySelector("input,select");
+
+/** A value rounded to three significant digits (for defaults shown in a form). */
+export const r3 = (v) => Number(v.toPrecision(3));

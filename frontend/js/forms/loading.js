@@ -3,11 +3,9 @@
 // Ids are `${prefix}-draft`, `${prefix}-kg`, ...; data-field paths are each of `paths` + the key,
 // so the API's error locations land on the field.
 
-import { h, fmt, field, selectField, inputValue, isNum, markField, numVal } from "../core/ui.js";
+import { h, fmt, field, selectField, inputValue, isNum, markField, numVal, inp, r3 } from "../core/ui.js";
 import { displacementUnit, presetsOf } from "../core/hull.js";
 
-const inp = (f) => f.querySelector("input,select");
-const r3 = (v) => Number(v.toPrecision(3));
 
 /**
  * @param {object} o

@@ -6,7 +6,7 @@
 import { api } from "../core/api.js";
 import {
   h, fmt, DASH, field, selectField, clearErrors, showErrors, numVal, kvTable,
-  particulars, designDraft, metadataKG, inputValue, isNum,
+  particulars, designDraft, metadataKG, inputValue, isNum, inp,
 } from "../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../core/plots.js";
 import { jobRunner, progressBox } from "../core/jobs.js";
@@ -109,7 +109,6 @@ function buildForm(hull, p, L, xMid) {
     h("div", { class: "form-error", role: "alert", hidden: true }),
     h("div", { class: "actions" }, submitBtn, compareBtn));
 
-  const inp = (f) => f.querySelector("input,select");
   const syncBoxes = () => {
     waveBox.classList.toggle("off", !waveOn.checked);
     attBox.classList.toggle("off", !attOn.checked);

@@ -5,7 +5,7 @@
 import { api } from "../core/api.js";
 import {
   h, clear, fmt, DASH, field, selectField, clearErrors, showErrors, numVal, kvTable, unitOf, labelOf,
-  particulars, sourceLabel, inputValue, isNum, metadataKG,
+  particulars, sourceLabel, inputValue, isNum, metadataKG, inp,
 } from "../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv, purge } from "../core/plots.js";
 import { sectionsOf, headerCard, displacementUnit } from "../core/hull.js";
@@ -219,7 +219,6 @@ function buildHydroCard(hull, T0, draftNote, onWaterline) {
     draftNote ? h("p", { class: "hint" }, draftNote) : null,
     form, out);
 
-  const inp = (f) => f.querySelector("input,select");
   const byDisp = () => modeDisp.checked;
   function syncMode() {
     const d = byDisp();

@@ -11,48 +11,34 @@ from starlette.datastructures import UploadFile
 
 from hullab.contracts.hulls import GenerateHullRequest
 from hullab.services import hulls as service
+from hullab.services.errors import invalid
 
 from ..deps import DatabaseDep, SessionDep, SettingsDep
 from ..errors import Problem
-from ..uploads import check_file_size, parse_form, parse_json_object, read_body
+from ..uploads import check_file_size, form_text, parse_form, parse_json_object, read_body
 
 router = APIRouter(tags=["hulls"])
 
 Water = Literal["sea", "fresh"]
 
 
-def _invalid(loc: str, msg: str) -> Problem:
-    return Problem(422, f"{loc}: {msg}", title="Invalid request", errors=[(loc, msg)])
-
-
-def _form_text(form, field: str, default: str | None = None) -> str:
-    value = form.get(field)
-    if value is None or value == "":
-        if default is None:
-            raise _invalid(field, "field required")
-        return default
-    if not isinstance(value, str):
-        raise _invalid(field, "must be a text field")
-    return value.strip()
-
-
 def _form_bool(form, field: str) -> bool:
-    text = _form_text(form, field, "false").lower()
+    text = form_text(form, field, default="false").lower()
     if text in ("true", "1", "yes", "on"):
         return True
     if text in ("false", "0", "no", "off"):
         return False
-    raise _invalid(field, f"must be true or false, got {text!r}")
+    raise invalid([(field, f"must be true or false, got {text!r}")])
 
 
 async def _hull_from_upload(request: Request, body: bytes, max_bytes: int):
     form = await parse_form(request, body)
     upload = form.get("file")
     if not isinstance(upload, UploadFile):
-        raise _invalid("file", "field required (a file part)")
-    fmt, units = _form_text(form, "format"), _form_text(form, "units", "m")
+        raise invalid([("file", "field required (a file part)")])
+    fmt, units = form_text(form, "format"), form_text(form, "units", default="m")
     half_hull = _form_bool(form, "half_hull")
-    name = _form_text(form, "name", PurePath(upload.filename or "hull").stem or "hull")
+    name = form_text(form, "name", default=PurePath(upload.filename or "hull").stem or "hull")
     data = await upload.read()
     check_file_size(data, max_bytes)
     return await run_in_threadpool(service.uploaded, data, fmt, name, units, half_hull)

@@ -16,13 +16,13 @@ from starlette.datastructures import UploadFile
 from hullab.contracts.base import MAX_ID
 from hullab.services import catalog, studies
 from hullab.services.catalog import EFFECT_COUNT, KINDS, MAX_RECORDS
-from hullab.services.errors import invalid
+from hullab.services.errors import invalid, validation_errors
 from hullab.services.studies import CSV_FIELD
 
 from ..deps import DatabaseDep, SessionDep, SettingsDep
 from ..docs import inline_schema
 from ..errors import Problem
-from ..uploads import parse_form, parse_json_object, read_body
+from ..uploads import form_text, parse_form, parse_json_object, read_body
 
 router = APIRouter(tags=["validation"])
 
@@ -32,11 +32,10 @@ StudyId = Annotated[int, Path(ge=1, le=MAX_ID)]
 
 # ---- helpers ---------------------------------------------------------------------------------
 
-_invalid = invalid
 
 
 def _pydantic_errors(exc: ValidationError) -> Problem:
-    return _invalid([(".".join(map(str, e["loc"])) or "body", e["msg"]) for e in exc.errors()])
+    return invalid(validation_errors(exc))
 
 
 # ---- documentation ----------------------------------------------------------------------------
@@ -80,16 +79,16 @@ class CreateStudyRequest(BaseModel):
         if self.records is not None:
             given = [k for k, v in single.items() if v is not None]
             if given:
-                raise _invalid([(k, "give it inside each record, not beside records") for k in given])
+                raise invalid([(k, "give it inside each record, not beside records") for k in given])
         else:
             missing = [k for k, v in single.items() if v is None]
             if missing:
-                raise _invalid([(k, "field required (or give records)") for k in missing])
+                raise invalid([(k, "field required (or give records)") for k in missing])
         labels = [label for label, *_ in self.record_list()]
         duplicates = [(f"records.{i}.label", f"label {label!r} is used twice")
                       for i, label in enumerate(labels) if label in labels[:i]]
         if duplicates:
-            raise _invalid(duplicates)
+            raise invalid(duplicates)
 
     def record_list(self) -> list[tuple[str, dict, str, str]]:
         """(label, conditions, CSV text, the CSV's field name) per record."""
@@ -120,28 +119,17 @@ _CREATE_STUDY_OPENAPI = {
 }
 
 
-def _form_text(form, field: str, required: bool = True) -> str | None:
-    value = form.get(field)
-    if value is None or value == "":
-        if required:
-            raise _invalid([(field, "field required")])
-        return None
-    if not isinstance(value, str):
-        raise _invalid([(field, "must be a text field")])
-    return value.strip()
-
-
 async def _from_form(request: Request, body: bytes) -> tuple[dict, bytes | str]:
     """The multipart fields (hull_id, kind, conditions as JSON text, name) and the CSV bytes."""
     form = await parse_form(request, body)
-    hull_text, kind = _form_text(form, "hull_id"), _form_text(form, "kind")
+    hull_text, kind = form_text(form, "hull_id"), form_text(form, "kind")
     if not (hull_text.isascii() and hull_text.isdigit() and len(hull_text) < 20):
-        raise _invalid([("hull_id", f"must be a positive integer, got {hull_text[:40]!r}")])
+        raise invalid([("hull_id", f"must be a positive integer, got {hull_text[:40]!r}")])
     try:
-        conditions = json.loads(_form_text(form, "conditions"))
+        conditions = json.loads(form_text(form, "conditions"))
     except ValueError as exc:
-        raise _invalid([("conditions", f"not valid JSON: {exc}")]) from None
-    name = _form_text(form, "name", required=False)
+        raise invalid([("conditions", f"not valid JSON: {exc}")]) from None
+    name = form_text(form, "name", required=False)
     upload = form.get(CSV_FIELD)
     if isinstance(upload, UploadFile):
         data: bytes | str = await upload.read()
@@ -150,7 +138,7 @@ async def _from_form(request: Request, body: bytes) -> tuple[dict, bytes | str]:
     elif isinstance(upload, str) and upload:
         data = upload
     else:
-        raise _invalid([(CSV_FIELD, "field required (a file part)")])
+        raise invalid([(CSV_FIELD, "field required (a file part)")])
     return {"hull_id": int(hull_text), "kind": kind, "conditions": conditions, "name": name}, data
 
 

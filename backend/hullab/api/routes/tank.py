@@ -17,19 +17,13 @@ from pydantic import ValidationError
 
 from hullab.contracts.tank import RegularWavesRequest
 from hullab.services import tank
+from hullab.services.errors import validation_errors
 
 from ..deps import SettingsDep
-from ..errors import PROBLEM_JSON, Problem
-from ..responses import SafeJSONResponse
+from ..errors import Problem
 from ..uploads import parse_json_object, read_body
 
 router = APIRouter(tags=["validation"])
-
-
-def _invalid(errors: list[dict]) -> SafeJSONResponse:
-    body = {"type": "about:blank", "title": "Invalid regular-wave runs", "status": 422,
-            "detail": "; ".join(f"{e['loc']}: {e['msg']}" for e in errors), "errors": errors}
-    return SafeJSONResponse(body, status_code=422, media_type=PROBLEM_JSON)
 
 
 @router.post("/tank/regular-waves")
@@ -44,7 +38,7 @@ async def regular_waves(request: Request, settings: SettingsDep) -> dict:
     try:
         req = RegularWavesRequest.model_validate(fields)
     except ValidationError as exc:
-        return _invalid([{"loc": ".".join(map(str, e["loc"])) or "body", "msg": e["msg"]} for e in exc.errors()])
+        raise tank.runs_refused([{"loc": loc, "msg": msg} for loc, msg in validation_errors(exc)]) from None
     for i, r in enumerate(req.runs):
         if len(r.csv.encode("utf-8", "surrogatepass")) > limit:
             raise Problem(413, f"runs.{i}.csv: exceeds the upload limit of {limit} bytes", title="Upload too large")
@@ -53,9 +47,6 @@ async def regular_waves(request: Request, settings: SettingsDep) -> dict:
     repeated = [{"loc": f"runs.{i}.label", "msg": f"label {label!r} is used twice"}
                 for i, label in enumerate(labels) if label in labels[:i]]
     if repeated:
-        return _invalid(repeated)
+        raise tank.runs_refused(repeated)
 
-    try:
-        return await run_in_threadpool(tank.analyse, req, heading, labels)
-    except tank.RunsRefused as exc:
-        return _invalid(exc.entries)
+    return await run_in_threadpool(tank.analyse, req, heading, labels)

@@ -1,6 +1,6 @@
 // What the resistance view's parts share: limits, colours, regimes, units and the case list.
 
-import { isNum } from "../../core/ui.js";
+import { isNum, inp } from "../../core/ui.js";
 import { COLORS } from "../../core/plots.js";
 
 export const MAX_SPEEDS = 200;
@@ -49,8 +49,6 @@ export const COMPONENTS = [
 
 export const uid = () => Math.random().toString(36).slice(2, 7);
 
-export const inp = (f) => f.querySelector("input,select");
-
 // ---------- result ----------
 
 export const arr = (v) => (Array.isArray(v) ? v : []);
@@ -97,3 +95,5 @@ export function tname(what, c, cases) {
 function multi(cases) {
   return cases.length > 1;
 }
+
+export { inp };

@@ -2,7 +2,7 @@
 // the encounter relations the forms use for hints, summary boxes and tables.
 
 import { api } from "../../core/api.js";
-import { h, fmt, DASH, field, markField, numVal, inputValue, isNum, designDraft, particulars } from "../../core/ui.js";
+import { h, fmt, DASH, field, markField, numVal, inputValue, isNum, designDraft, particulars, inp, r3 } from "../../core/ui.js";
 import { COLORS } from "../../core/plots.js";
 import { sectionsOf } from "../../core/hull.js";
 import { mpsToFn, KNOT } from "../../core/units.js";
@@ -14,10 +14,6 @@ const STORE = "hullab.roll.last";
 export const arr = (v) => (Array.isArray(v) ? v : []);
 
 export const num = (v) => (isNum(v) ? v : null);
-
-export const inp = (f) => f.querySelector("input,select");
-
-export const r3 = (v) => Number(v.toPrecision(3));
 
 export function remember(hullId, kind, jobId) {
   try {
@@ -409,3 +405,5 @@ export function collected(ok, section, kind, params) {
   }
   return { kind, params };
 }
+
+export { inp, r3 };

@@ -2,7 +2,7 @@
 // the result toolbar and the conventions block.
 
 import { api } from "../../core/api.js";
-import { h, fmt, particulars, inputValue, isNum, designDraft } from "../../core/ui.js";
+import { h, fmt, particulars, inputValue, isNum, designDraft, inp, r3 } from "../../core/ui.js";
 import { sectionsOf } from "../../core/hull.js";
 import { mpsToFn } from "../../core/units.js";
 
@@ -66,10 +66,6 @@ export function halfBreadthsAt(secs, z) {
 
 // ---------- form ----------
 
-export const inp = (f) => f.querySelector("input,select");
-
-export const r3 = (v) => Number(v.toPrecision(3));
-
 export { parseList } from "../../core/ui.js";
 
 // ---------- shared result helpers ----------
@@ -121,3 +117,5 @@ export function speedLabel(u, L) {
   const fn = isNum(L) && L > 0 ? mpsToFn(u, L) : null;
   return isNum(fn) ? `Fn ${fmt(fn, { sig: 3 })} (${fmt(u, { sig: 3 })} m/s)` : `${fmt(u, { sig: 3 })} m/s`;
 }
+
+export { inp, r3 };
