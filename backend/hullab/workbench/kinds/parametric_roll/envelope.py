@@ -160,28 +160,34 @@ def _noise_std(t: np.ndarray, y: np.ndarray, w0: float) -> float:
 def _band_noise_std(t: np.ndarray, y: np.ndarray, w0: float, white_std: float) -> float:
     """The white-noise standard deviation [deg] that has the record's noise power at the roll
     frequency w0: coloured (AR(1)) noise holds more there than above 4 w0, where it is measured.
-    The AR(1) spectral shape 1 / (1 - 2 rho cos(w dt) + rho^2) is fitted (rho on a grid, least
-    squares in log) to the median Hann periodogram in bins above 4 w0 and carried to w0; white
-    noise (rho ~ 0) gives ``white_std`` back. Without this, the noise floor of a decayed record's
-    envelope in AR(1) noise at 0.9 exceeds the model's and reads as a missing effect."""
+    White noise (rho ~ 0) gives ``white_std`` back. Without this, the noise floor of a decayed
+    record's envelope in AR(1) noise at 0.9 exceeds the model's and reads as a missing effect."""
+    return white_std * math.sqrt(_ar1_excess(t, y, w0, white_std, w0))
+
+
+def _ar1_excess(t: np.ndarray, y: np.ndarray, w0: float, white_std: float, w: float) -> float:
+    """The noise power at frequency ``w`` over the level above 4 w0 where ``white_std`` is
+    measured, by the AR(1) spectral shape 1 / (1 - 2 rho cos(w dt) + rho^2) fitted (rho on a
+    grid, least squares in log) to the median Hann periodogram in bins above 4 w0; 1 when the
+    record does not reach that band well enough to tell."""
     if not white_std > 0:
-        return white_std
+        return 1.0
     n = y.size
     dt = float(np.median(np.diff(t)))
     spec = np.abs(np.fft.rfft((y - y.mean()) * np.hanning(n))) ** 2
-    w = 2 * math.pi * np.fft.rfftfreq(n, dt)
-    high = w > 4 * w0
+    ws = 2 * math.pi * np.fft.rfftfreq(n, dt)
+    high = ws > 4 * w0
     if high.sum() < 64:
-        return white_std
-    edges = np.geomspace(4 * w0, w[-1] * (1 + 1e-9), 9)
+        return 1.0
+    edges = np.geomspace(4 * w0, ws[-1] * (1 + 1e-9), 9)
     centres, levels = [], []
     for lo, hi in zip(edges[:-1], edges[1:]):
-        sel = (w >= lo) & (w < hi)
+        sel = (ws >= lo) & (ws < hi)
         if sel.sum() >= 8:
             centres.append(float(np.sqrt(lo * hi)))
             levels.append(float(np.log(np.median(spec[sel]))))
     if len(centres) < 4:
-        return white_std
+        return 1.0
     wc, lv = np.array(centres), np.array(levels)
 
     def shape(rho: float, ww):
@@ -190,9 +196,9 @@ def _band_noise_std(t: np.ndarray, y: np.ndarray, w0: float, white_std: float) -
     rhos = np.linspace(0.0, 0.995, 200)
     cost = [float(np.var(lv - shape(r, wc))) for r in rhos]
     rho = float(rhos[int(np.argmin(cost))])
-    # level of the band median the white estimate used, relative to the spectrum at w0
-    band = float(np.median(np.exp(shape(rho, w[high]))))
-    return white_std * math.sqrt(math.exp(float(shape(rho, np.array([w0]))[0])) / band)
+    # level of the band median the white estimate used, relative to the spectrum at w
+    band = float(np.median(np.exp(shape(rho, ws[high]))))
+    return math.exp(float(shape(rho, np.array([w]))[0])) / band
 
 
 def _mean_weight(env: _EnvelopeOperator, amp: np.ndarray, ref: float, noise_std: float, w_raw: np.ndarray,

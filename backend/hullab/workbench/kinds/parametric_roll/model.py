@@ -20,6 +20,7 @@ from .dynamics import TABLE_HEEL_STEP_DEG, _gm_on_wave, _gm_scale_guess, _integr
 from .envelope import (
     COMPRESSION,
     _alternate,
+    _ar1_excess,
     _band_noise_std,
     _compress,
     _demodulate,
@@ -152,6 +153,9 @@ class ParametricRollModel(KindModel):
         # TRIM x the band noise for good (it carries no information, and the BIC would count it).
         noise_white = _noise_std(t_raw, y_raw, w0)
         noise = _band_noise_std(t_raw, y_raw, w0, noise_white)  # what the envelope sees near w0
+        # the mean heel's noise excess from the whole record (the part left out below is noise
+        # only): a short kept part cannot resolve frequencies near zero, and would pass for white
+        mean_excess = _ar1_excess(t_raw, y_raw, w0, noise_white, 0.0)
         keep = _informative_length(y_fit, dt, w0, noise)
         if keep < t_fit.size:
             warnings.append(f"the roll is at the noise level after t = {t_fit[keep - 1]:.4g} s: the last "
@@ -207,7 +211,8 @@ class ParametricRollModel(KindModel):
         mean = np.full(amp.size, float(w_raw @ y_raw / w_raw.sum()))
         observed = mean + amp  # the noise is already in the measured amplitude
         ref = max(COMPRESSION * float(np.max(observed)), 1e-6)
-        mean_weight = _mean_weight(env, amp, ref, noise_white, w_raw, _low_frequency_excess(t_raw, y_raw, w0))
+        mean_weight = _mean_weight(env, amp, ref, noise_white, w_raw,
+                                   max(_low_frequency_excess(t_raw, y_raw, w0), mean_excess))
         guess = 1.0
         if dgm_of_theta is not None:
             guess = _gm_scale_guess(_growth_rate(t_fit, observed), w0, omega_e, dgm_of_theta)
