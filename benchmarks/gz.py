@@ -7,11 +7,10 @@ Prints a table of medians (and min/max) over N repetitions; nothing is asserted.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 
 import numpy as np
-from timing import timed
+from timing import arguments, timed
 
 from hullab.physics.hull.generators import box, wigley
 from hullab.physics.loading import Loading
@@ -20,9 +19,7 @@ from hullab.physics.waves import RegularWave
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=15)
-    args = ap.parse_args()
+    args = arguments(__doc__, 15)
     heels = np.arange(0.0, 91.0, 1.0)
     wig = wigley(length_m=100.0, breadth_m=10.0, draft_m=6.25, depth_m=9.0, n_stations=41, points=30)
     bx = box(length_m=60.0, breadth_m=10.0, depth_m=6.0, n_stations=41)

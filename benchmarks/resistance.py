@@ -8,12 +8,11 @@ Prints medians over N repetitions; nothing is asserted.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import warnings
 
 import numpy as np
-from timing import timed
+from timing import arguments, timed
 
 from hullab.physics.constants import G
 from hullab.physics.resistance.craft import PlaningCraft, ResistanceOptions
@@ -40,9 +39,7 @@ def openplaning_sweep():
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=21)
-    args = ap.parse_args()
+    args = arguments(__doc__, 21)
     rows = [
         ("hullab, bare hull", lambda: resistance_curve(CRAFT, SPEEDS)),
         ("hullab, with whisker spray", lambda: resistance_curve(CRAFT, SPEEDS, ResistanceOptions(whisker_spray=True))),

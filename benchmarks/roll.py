@@ -12,13 +12,11 @@ Prints medians; nothing is asserted.
 
 from __future__ import annotations
 
-import argparse
 import math
 import statistics
 import time
-import warnings
 
-from timing import timed
+from timing import arguments, timed
 
 from hullab.physics.hull.library import containership
 from hullab.physics.loading import Loading
@@ -83,11 +81,7 @@ def map_rows() -> list[tuple[int, float, int]]:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=5)
-    ap.add_argument("--skip-map", action="store_true")
-    args = ap.parse_args()
-    warnings.simplefilter("ignore")
+    args = arguments(__doc__, 5, ("map", "leave out the fanned-out susceptibility map"))
     print(f"1-DOF, 1 hour at dt = {DT} s ({int(3600 / DT)} RK4 steps), {args.repeat} repetitions")
     print(f"{'case':46s} {'median s':>9s} {'table s':>8s}")
     for name, med, build in one_dof_rows(args.repeat):

@@ -8,12 +8,10 @@ Prints medians; nothing is asserted.
 
 from __future__ import annotations
 
-import argparse
 import statistics
-import warnings
 
 import numpy as np
-from timing import timed
+from timing import arguments, timed
 
 from hullab.physics.hull.generators import wigley1
 from hullab.physics.loading import Loading
@@ -28,10 +26,7 @@ HEADINGS = [180.0, 135.0, 90.0]
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=7)
-    args = ap.parse_args()
-    warnings.simplefilter("ignore")
+    args = arguments(__doc__, 7)
     n = len(SPEEDS) * len(HEADINGS) * OMEGAS.size
     t = timed(lambda: rao_sweep(HULL, LOADING, OMEGAS, SPEEDS, HEADINGS), args.repeat)
     med = statistics.median(t)

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import argparse
 import time
+import warnings
 
 
 def timed(fn, repeat: int) -> list[float]:
@@ -14,3 +16,15 @@ def timed(fn, repeat: int) -> list[float]:
         fn()
         out.append(time.perf_counter() - t0)
     return out
+
+
+def arguments(doc: str, repeat: int, skip: tuple[str, str] | None = None) -> argparse.Namespace:
+    """The command line of a benchmark script: ``--repeat`` (default ``repeat``) and, when given,
+    one ``--skip-<what>`` switch (``skip`` = (what, help)). Warnings are silenced: the tables
+    time the computation, the warnings are the tests' concern."""
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=repeat)
+    if skip:
+        ap.add_argument(f"--skip-{skip[0]}", action="store_true", help=skip[1])
+    warnings.simplefilter("ignore")
+    return ap.parse_args()

@@ -20,10 +20,10 @@ Prints medians; nothing is asserted.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import time
-import warnings
+
+from timing import arguments
 
 from hullab.physics.hull.library import containership
 from hullab.workbench.diagnosis import conclude, diagnose, safe_fit
@@ -84,11 +84,7 @@ def _timed(t0: float, result: dict) -> tuple[float, dict]:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--skip-workers", action="store_true")
-    args = ap.parse_args()
-    warnings.simplefilter("ignore")
+    args = arguments(__doc__, 3, ("workers", "leave out the runs through the job engine's workers"))
     m = synthesize(HULL, "roll_decay", SYNTH, HIDDEN, noise_relative=0.01, seed=1)
     print(f"Roll-decay diagnosis: {m.x.size} samples, {args.repeat} repetitions")
     print(f"{'path':58s} {'moves':>5s} {'median s':>9s}")

@@ -265,17 +265,22 @@ def execute(job_id: str, sessions: sessionmaker, enqueue_part: EnqueuePart | Non
                 raise TypeError(f"job kind {kind_name!r}: split must return a list of dicts")
             if len(payloads) > 1:
                 return _fan_out(sessions, job_id, [to_jsonable(p) for p in payloads], enqueue_part)
-        result = kind.run(params, context)
-        if not isinstance(result, dict):
-            raise TypeError(f"job kind {kind_name!r} returned {type(result).__name__}, not dict")
-        result = to_jsonable(result)
-        check_result(kind, result)
+        result = _checked(kind, kind.run(params, context), f"job kind {kind_name!r} returned")
     except Exception as exc:
         log.exception("job %s (%s) failed", job_id, kind_name)
         _finish(sessions, job_id, status=JobStatus.failed, error=describe_failure(exc))
         return JobStatus.failed.value
     _finish(sessions, job_id, status=JobStatus.succeeded, result=result)
     return JobStatus.succeeded.value
+
+
+def _checked(kind: JobKind, result: object, what: str) -> dict:
+    """A kind's result as stored: a dict, JSON-safe, valid against the kind's result model."""
+    if not isinstance(result, dict):
+        raise TypeError(f"{what} {type(result).__name__}, not dict")
+    result = to_jsonable(result)
+    check_result(kind, result)
+    return result
 
 
 def _parts_message(done: int, total: int) -> str:
@@ -482,11 +487,8 @@ def _combine(sessions: sessionmaker, job_id: str, kinds: dict[str, JobKind], kin
             session.commit()
         if len(results) != total or any(r is None for r in results):
             raise RuntimeError(f"expected {total} part results, found {sum(r is not None for r in results)}")
-        result = kind.combine(kind.params_model.model_validate(raw_params), results, PartContext(sessions, job_id))
-        if not isinstance(result, dict):
-            raise TypeError(f"job kind {kind_name!r}: combine returned {type(result).__name__}, not dict")
-        result = to_jsonable(result)
-        check_result(kind, result)
+        result = _checked(kind, kind.combine(kind.params_model.model_validate(raw_params), results,
+                                             PartContext(sessions, job_id)), f"job kind {kind_name!r}: combine returned")
     except Exception as exc:
         log.exception("combining the parts of job %s (%s) failed", job_id, kind_name)
         _finish(sessions, job_id, status=JobStatus.failed, error=f"combine: {describe_failure(exc)}",

@@ -20,6 +20,7 @@ from typing import Any
 
 from ..physics.constants import RHO_FRESH, RHO_SEA
 from .catalog import KINDS
+from .condition_docs import choice_doc, number_doc
 from ..physics.errors import InputError
 from ..physics.errors import location_of
 
@@ -32,32 +33,21 @@ class ConditionsError(ValueError):
         super().__init__("; ".join(f"{loc}: {msg}" for loc, msg in errors))
 
 
-def _num(unit: str, description: str, *, lower: float | None = None, upper: float | None = None,
-         lower_strict: bool = False, upper_strict: bool = False, required: bool = False) -> dict:
-    return {"type": "number", "unit": unit, "description": description, "lower": lower, "upper": upper,
-            "lower_strict": lower_strict, "upper_strict": upper_strict, "required": required}
-
-
-def _enum(values: tuple[str, ...], description: str, default: str | None = None) -> dict:
-    return {"type": "string", "enum": list(values), "description": description, "default": default,
-            "required": False}
-
-
 #: ``conditions.loading``: weight and centre of gravity (:class:`hullab.physics.loading.Loading`).
 LOADING_DOCS: dict[str, dict] = {
-    "draft_m": _num("m", "draft at the hull's reference (even keel unless LCG_m says otherwise); give exactly "
+    "draft_m": number_doc("m", "draft at the hull's reference (even keel unless LCG_m says otherwise); give exactly "
                          "one of draft_m and displacement_kg", lower=0.0, lower_strict=True),
-    "displacement_kg": _num("kg", "mass displacement; the hull is balanced in draft and trim", lower=0.0,
+    "displacement_kg": number_doc("kg", "mass displacement; the hull is balanced in draft and trim", lower=0.0,
                             lower_strict=True),
-    "KG_m": _num("m", "height of the centre of gravity above the baseline (solid, before free-surface correction)",
+    "KG_m": number_doc("m", "height of the centre of gravity above the baseline (solid, before free-surface correction)",
                  lower=0.0, required=True),
-    "kxx_m": _num("m", "roll radius of gyration about G (required by the roll kinds and roll RAOs)", lower=0.0,
+    "kxx_m": number_doc("m", "roll radius of gyration about G (required by the roll kinds and roll RAOs)", lower=0.0,
                   lower_strict=True),
-    "kyy_m": _num("m", "pitch radius of gyration about G (pitch RAO)", lower=0.0, lower_strict=True),
-    "LCG_m": _num("m", "longitudinal position of G from the hull origin (x forward); omitted: even keel"),
-    "TCG_m": _num("m", "transverse position of G, to port + (a list to starboard needs TCG_m < 0)"),
-    "water": _enum(("sea", "fresh"), f"water density: sea {RHO_SEA} kg/m^3 or fresh {RHO_FRESH} kg/m^3 (ITTC 7.5-02-01-03, 15 degC)", "sea"),
-    "free_surface_m": _num("m", "virtual rise of G from free surfaces in tanks (sum FSM / displacement)",
+    "kyy_m": number_doc("m", "pitch radius of gyration about G (pitch RAO)", lower=0.0, lower_strict=True),
+    "LCG_m": number_doc("m", "longitudinal position of G from the hull origin (x forward); omitted: even keel"),
+    "TCG_m": number_doc("m", "transverse position of G, to port + (a list to starboard needs TCG_m < 0)"),
+    "water": choice_doc(("sea", "fresh"), f"water density: sea {RHO_SEA} kg/m^3 or fresh {RHO_FRESH} kg/m^3 (ITTC 7.5-02-01-03, 15 degC)", "sea"),
+    "free_surface_m": number_doc("m", "virtual rise of G from free surfaces in tanks (sum FSM / displacement)",
                            lower=0.0),
 }
 
@@ -68,31 +58,31 @@ KEY_DOCS: dict[str, dict] = {
                                                  "needed by every kind except resistance given Savitsky's inputs "
                                                  "directly (the kind's model says so when it is missing)",
                 "keys": LOADING_DOCS, "required": False},
-    "speed_mps": _num("m/s", "forward speed of the test (towing-tank carriage or model speed)", lower=0.0),
-    "heading_deg": _num("deg", "wave heading relative to the ship: 180 head seas, 90 beam, 0 following",
+    "speed_mps": number_doc("m/s", "forward speed of the test (towing-tank carriage or model speed)", lower=0.0),
+    "heading_deg": number_doc("deg", "wave heading relative to the ship: 180 head seas, 90 beam, 0 following",
                         lower=-360.0, upper=360.0),
-    "wave_height_m": _num("m", "regular wave height, crest to trough", lower=0.0),
-    "wave_length_m": _num("m", "regular wave length", lower=0.0, lower_strict=True),
-    "mode": _enum(("heave", "pitch", "roll"), "the RAO's motion: heave in m/m; pitch and roll as rotation "
+    "wave_height_m": number_doc("m", "regular wave height, crest to trough", lower=0.0),
+    "wave_length_m": number_doc("m", "regular wave length", lower=0.0, lower_strict=True),
+    "mode": choice_doc(("heave", "pitch", "roll"), "the RAO's motion: heave in m/m; pitch and roll as rotation "
                                               "amplitude over the wave slope k zeta_a"),
-    "LCG_m": _num("m", "longitudinal centre of gravity for a planing craft (Savitsky), forward of the transom"),
-    "VCG_m": _num("m", "vertical centre of gravity above the keel for a planing craft (Savitsky)", lower=0.0),
-    "deadrise_deg": _num("deg", "deadrise angle at the LCG (planing)", lower=0.0, upper=90.0, upper_strict=True),
-    "chine_beam_m": _num("m", "beam over the chines (planing)", lower=0.0, lower_strict=True),
-    "water": _enum(("sea", "fresh"), f"water density: sea {RHO_SEA} kg/m^3 or fresh {RHO_FRESH} kg/m^3 (ITTC 7.5-02-01-03, 15 degC)", "sea"),
-    "trim": _enum(("free", "fixed"), "GZ: the hull trims freely as it heels (free) or keeps its upright trim "
+    "LCG_m": number_doc("m", "longitudinal centre of gravity for a planing craft (Savitsky), forward of the transom"),
+    "VCG_m": number_doc("m", "vertical centre of gravity above the keel for a planing craft (Savitsky)", lower=0.0),
+    "deadrise_deg": number_doc("deg", "deadrise angle at the LCG (planing)", lower=0.0, upper=90.0, upper_strict=True),
+    "chine_beam_m": number_doc("m", "beam over the chines (planing)", lower=0.0, lower_strict=True),
+    "water": choice_doc(("sea", "fresh"), f"water density: sea {RHO_SEA} kg/m^3 or fresh {RHO_FRESH} kg/m^3 (ITTC 7.5-02-01-03, 15 degC)", "sea"),
+    "trim": choice_doc(("free", "fixed"), "GZ: the hull trims freely as it heels (free) or keeps its upright trim "
                                      "(fixed)", "free"),
 }
 
 #: Extra keys of the synthetic-measurement generators (the truth simulator's test set-up).
 SYNTH_DOCS: dict[str, dict[str, dict]] = {
     "roll_decay": {
-        "linear_damping_ratio": _num("-", "the truth's linear damping ratio zeta (B1 = 2 zeta w0 I44); default 0.03",
+        "linear_damping_ratio": number_doc("-", "the truth's linear damping ratio zeta (B1 = 2 zeta w0 I44); default 0.03",
                                      lower=0.0, upper=1.0, upper_strict=True),
-        "initial_roll_deg": _num("deg", "release heel; default 15", lower=-60.0, upper=60.0),
-        "duration_s": _num("s", "record length; default 12 natural periods", lower=0.0, lower_strict=True,
+        "initial_roll_deg": number_doc("deg", "release heel; default 15", lower=-60.0, upper=60.0),
+        "duration_s": number_doc("s", "record length; default 12 natural periods", lower=0.0, lower_strict=True,
                            upper=7200.0),
-        "sample_dt_s": _num("s", "sampling interval; default period / 40", lower=0.0, lower_strict=True),
+        "sample_dt_s": number_doc("s", "sampling interval; default period / 40", lower=0.0, lower_strict=True),
     },
 }
 

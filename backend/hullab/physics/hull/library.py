@@ -248,34 +248,36 @@ def kvlcc2() -> Hull:
     return h
 
 
+def _analytic_demo(h: Hull, source: str, condition: str, draft: float, kg: float, kxx: float, kyy: float,
+                   water: str, note: str) -> Hull:
+    """``h`` with its one loading condition at ``draft`` (LCG = LCB) recorded in the metadata."""
+    h.metadata.update(source=source, loading_conditions=[
+        {"name": condition, "draft_m": draft, "KG_m": kg, "LCG_m": None, "kxx_m": kxx, "kyy_m": kyy,
+         "water": water, "note": note}])
+    return h
+
+
 def box_barge() -> Hull:
     """Box barge 20 x 6 x 3 m at 1.5 m draft: analytic reference (KB = T/2, BM = B^2/12T)."""
     h = box(20.0, 6.0, 3.0, n_stations=21, draft_m=1.5, name="Box barge 20 x 6 x 3 m")
-    h.metadata.update(source="analytic", KG_m=2.0,
-                      loading_conditions=[{"name": "half depth", "draft_m": 1.5, "KG_m": 2.0,
-                                           "LCG_m": None, "kxx_m": 2.1, "kyy_m": 5.0, "water": "sea",
-                                           "note": "GM = 0.75 + 2 - 2 = 0.75 m; kxx 0.35 B, kyy 0.25 L assumed"}])
-    return h
+    h.metadata["KG_m"] = 2.0
+    return _analytic_demo(h, "analytic", "half depth", 1.5, 2.0, 2.1, 5.0, "sea",
+                          "GM = 0.75 + 2 - 2 = 0.75 m; kxx 0.35 B, kyy 0.25 L assumed")
 
 
 def wigley_demo() -> Hull:
     """ITTC-proportion Wigley hull L/B = 10, L/T = 16 (V = 4/9 LBT)."""
     h = wigley(4.0, 0.4, 0.25, 0.4, name="Wigley 4 m")
-    h.metadata.update(source="analytic (Wigley parabolic hull)", KG_m=0.15,
-                      loading_conditions=[{"name": "design", "draft_m": 0.25, "KG_m": 0.15,
-                                           "LCG_m": None, "kxx_m": 0.14, "kyy_m": 1.0, "water": "fresh",
-                                           "note": "KG, kxx (0.35 B) and kyy (0.25 L) assumed"}])
-    return h
+    h.metadata["KG_m"] = 0.15
+    return _analytic_demo(h, "analytic (Wigley parabolic hull)", "design", 0.25, 0.15, 0.14, 1.0, "fresh",
+                          "KG, kxx (0.35 B) and kyy (0.25 L) assumed")
 
 
 def wigley_i_demo() -> Hull:
     """Journée's Wigley I seakeeping model (TU Delft report 909, 1992): L 3 m, B 0.3 m, T 0.1875 m."""
-    h = wigley1(name="Wigley I (Journee 1992)")
-    h.metadata.update(source="Journee (1992), TU Delft report 909, Wigley I",
-                      loading_conditions=[{"name": "model test", "draft_m": 0.1875, "KG_m": 0.17,
-                                           "LCG_m": None, "kxx_m": 0.105, "kyy_m": 0.75, "water": "fresh",
-                                           "note": "kyy 0.25 L; KG and kxx assumed (not read from the report)"}])
-    return h
+    return _analytic_demo(wigley1(name="Wigley I (Journee 1992)"), "Journee (1992), TU Delft report 909, Wigley I",
+                          "model test", 0.1875, 0.17, 0.105, 0.75, "fresh",
+                          "kyy 0.25 L; KG and kxx assumed (not read from the report)")
 
 
 def demo_hulls() -> list[Hull]:

@@ -69,16 +69,9 @@ def is_code_2008_general(derived: dict[str, Any], *, gm0_m: float | None) -> lis
              0.055, derived.get("area_0_30_m_rad"), "m·rad", _IS_SOURCE),
         _row("is2008.2.2.1.area_0_40", IS2008, "2.2.1", f"Area under GZ 0°–{lim_txt}",
              0.090, derived.get("area_0_40_m_rad"), "m·rad", _IS_SOURCE, _flooding_note(lim)),
-        _row("is2008.2.2.1.area_30_40", IS2008, "2.2.1", f"Area under GZ 30°–{lim_txt}",
-             0.030, derived.get("area_30_40_m_rad"), "m·rad", _IS_SOURCE, _flooding_note(lim)),
-        _row("is2008.2.2.2.gz_30", IS2008, "2.2.2", "GZ at an angle of heel ≥ 30°",
-             0.20, derived.get("gz_max_beyond_30_m"), "m", _IS_SOURCE,
-             _at_angle_note(derived.get("angle_gz_max_beyond_30_deg"))),
-        _row("is2008.2.2.3.angle_gz_max", IS2008, "2.2.3", "Angle of maximum GZ",
-             25.0, derived.get("angle_gz_max_deg"), "deg", _IS_SOURCE,
-             _preferably_30_note(derived.get("angle_gz_max_deg"))),
-        _row("is2008.2.2.4.gm0", IS2008, "2.2.4", "Initial metacentric height GM0 (free-surface corrected)",
-             0.15, gm0_m, "m", _IS_SOURCE, None if gm0_m is not None else "GM0 not given"),
+        *_shared_rows(derived, gm0_m, IS2008, _IS_SOURCE, 25.0,
+                      {k: (f"is2008.{c}.{k}", c) for k, c in
+                       (("area_30_40", "2.2.1"), ("gz_30", "2.2.2"), ("angle_gz_max", "2.2.3"), ("gm0", "2.2.4"))}),
         _not_evaluated("is2008.2.3.weather", IS2008, "2.3", "Severe wind and rolling criterion (weather)", _IS_SOURCE),
     ]
 
@@ -91,19 +84,11 @@ def hsc_code_monohull(derived: dict[str, Any], *, gm0_m: float | None) -> list[d
     (continuous: 0.070 at θmax = 15°). Then A(30°–40° or φf) ≥ 0.03 m·rad, GZ ≥ 0.20 m at ≥ 30°,
     θmax ≥ 15°, GM0 ≥ 0.15 m. Every row carries ``source_note`` = not verified against IMO text.
     """
-    lim = derived.get("angle_limit_40_deg", 40.0)
-    lim_txt = "40°" if lim >= 40.0 else f"φf = {lim:g}°"
     return [
         _hsc_area_row(derived),
-        _row("hsc2000.annex8.area_30_40", HSC2000, "Annex 8, intact (b)", f"Area under GZ 30°–{lim_txt}",
-             0.030, derived.get("area_30_40_m_rad"), "m·rad", _HSC_SOURCE, _flooding_note(lim)),
-        _row("hsc2000.annex8.gz_30", HSC2000, "Annex 8, intact (c)", "GZ at an angle of heel ≥ 30°",
-             0.20, derived.get("gz_max_beyond_30_m"), "m", _HSC_SOURCE,
-             _at_angle_note(derived.get("angle_gz_max_beyond_30_deg"))),
-        _row("hsc2000.annex8.angle_gz_max", HSC2000, "Annex 8, intact (d)", "Angle of maximum GZ",
-             15.0, derived.get("angle_gz_max_deg"), "deg", _HSC_SOURCE),
-        _row("hsc2000.annex8.gm0", HSC2000, "Annex 8, intact (e)", "Initial metacentric height GM0 (free-surface corrected)",
-             0.15, gm0_m, "m", _HSC_SOURCE, None if gm0_m is not None else "GM0 not given"),
+        *_shared_rows(derived, gm0_m, HSC2000, _HSC_SOURCE, 15.0,
+                      {k: (f"hsc2000.annex8.{k}", f"Annex 8, intact ({c})") for k, c in
+                       (("area_30_40", "b"), ("gz_30", "c"), ("angle_gz_max", "d"), ("gm0", "e"))}),
         _not_evaluated("hsc2000.annex8.weather", HSC2000, "Annex 8, weather", "Weather criterion (P = 500·(Vw/26)² Pa)", _HSC_SOURCE),
     ]
 
@@ -118,6 +103,32 @@ def criteria_summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
 
 
 # --------------------------------------------------------------------------- rows
+
+
+def _shared_rows(derived: dict[str, Any], gm0_m: float | None, code: str, source: str, min_angle_gz_max_deg: float,
+                 clauses: dict[str, tuple[str, str]]) -> list[dict[str, Any]]:
+    """The rows both codes share: area 30°–40° (or φf) ≥ 0.030 m·rad, GZ ≥ 0.20 m at ≥ 30°, the
+    angle of maximum GZ (the IS Code at least 25°, preferably 30°; the HSC Code 15°), GM0 ≥ 0.15 m.
+    ``clauses``: (row id, paragraph) of each."""
+    lim = derived.get("angle_limit_40_deg", 40.0)
+    lim_txt = "40°" if lim >= 40.0 else f"φf = {lim:g}°"
+    angle = derived.get("angle_gz_max_deg")
+
+    def row(key: str, *rest) -> dict[str, Any]:
+        rid, paragraph = clauses[key]
+        return _row(rid, code, paragraph, *rest)
+
+    return [
+        row("area_30_40", f"Area under GZ 30°–{lim_txt}",
+            0.030, derived.get("area_30_40_m_rad"), "m·rad", source, _flooding_note(lim)),
+        row("gz_30", "GZ at an angle of heel ≥ 30°",
+            0.20, derived.get("gz_max_beyond_30_m"), "m", source,
+            _at_angle_note(derived.get("angle_gz_max_beyond_30_deg"))),
+        row("angle_gz_max", "Angle of maximum GZ",
+            min_angle_gz_max_deg, angle, "deg", source, _preferably_30_note(angle) if code == IS2008 else None),
+        row("gm0", "Initial metacentric height GM0 (free-surface corrected)",
+            0.15, gm0_m, "m", source, None if gm0_m is not None else "GM0 not given"),
+    ]
 
 
 def hsc_area_requirement(angle_gz_max_deg: float) -> tuple[float, float]:

@@ -59,6 +59,7 @@ from ...physics.roll.ikeda import BilgeKeels, ikeda_components, roll_geometry, w
 from ...physics.seakeeping.roll import _transfer, roll_rao
 from ...physics.seakeeping.strip_theory import SectionTable, heave_pitch_raos
 from ..catalog import Effect, Parameter
+from ..condition_docs import choice_doc, number_doc
 from ..metrics import Band
 from ..model import KindModel, Measurement
 from .roll_decay import loading_from
@@ -147,25 +148,21 @@ class RAOModel(KindModel):
     condition_keys = ("mode", "loading", "speed_mps", "heading_deg", "wave_height_m", "wave_steepness",
                       "bilge_keels")
     condition_docs = {
-        "mode": {"type": "string", "enum": list(MODES), "required": True, "default": None,
-                 "description": "the RAO's motion: heave in m/m; pitch and roll as rotation amplitude over the wave "
-                                "slope k zeta_a (heave and pitch need loading.kyy_m, roll loading.kxx_m)"},
-        "speed_mps": {"type": "number", "unit": "m/s", "lower": 0.0, "upper": None, "lower_strict": False,
-                      "upper_strict": False, "required": False,
-                      "description": "forward speed of the test; default 0 (the forward-speed effect needs > 0)"},
-        "heading_deg": {"type": "number", "unit": "deg", "lower": -360.0, "upper": 360.0, "lower_strict": False,
-                        "upper_strict": False, "required": False,
-                        "description": "wave heading: 180 head seas, 90 beam seas (waves from starboard), 0 following; "
-                                       "default 180 for heave and pitch, 90 for roll (roll needs sin(heading) != 0)"},
-        "wave_height_m": {"type": "number", "unit": "m", "lower": 0.0, "upper": None, "lower_strict": True,
-                          "upper_strict": False, "required": False,
-                          "description": "regular-wave height H (crest to trough), the same at every frequency; sets "
-                                         "the roll amplitude at which the viscous damping is linearised; default "
-                                         "L/100 (a warning says so); or give wave_steepness"},
-        "wave_steepness": {"type": "number", "unit": "-", "lower": 0.0, "upper": 1 / 7, "lower_strict": True,
-                           "upper_strict": True, "required": False,
-                           "description": "regular-wave steepness H/lambda, the same at every frequency (instead of "
-                                          "wave_height_m)"},
+        "mode": choice_doc(MODES, "the RAO's motion: heave in m/m; pitch and roll as rotation amplitude over the "
+                                  "wave slope k zeta_a (heave and pitch need loading.kyy_m, roll loading.kxx_m)",
+                           required=True),
+        "speed_mps": number_doc("m/s", "forward speed of the test; default 0 (the forward-speed effect needs "
+                                       "> 0)", lower=0.0),
+        "heading_deg": number_doc("deg", "wave heading: 180 head seas, 90 beam seas (waves from starboard), 0"
+                                         " following; default 180 for heave and pitch, 90 for roll (roll "
+                                         "needs sin(heading) != 0)", lower=-360.0, upper=360.0),
+        "wave_height_m": number_doc("m", "regular-wave height H (crest to trough), the same at every "
+                                         "frequency; sets the roll amplitude at which the viscous damping "
+                                         "is linearised; default L/100 (a warning says so); or give "
+                                         "wave_steepness", lower=0.0, lower_strict=True),
+        "wave_steepness": number_doc("-", "regular-wave steepness H/lambda, the same at every frequency (instead "
+                                          "of wave_height_m)", lower=0.0, upper=1 / 7, lower_strict=True,
+                                     upper_strict=True),
         "bilge_keels": {"type": "object", "required": False,
                         "description": "roll only: a pair of bilge keels {length_m, height_m, x_center_m (optional, "
                                        "hull x)} whose Ikeda damping joins the viscous roll damping effect"},

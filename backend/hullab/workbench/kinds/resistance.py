@@ -61,6 +61,7 @@ from ...physics.resistance.savitsky import DEG, forces_at_trim, solve_planing
 from ...physics.resistance.spray import whisker_spray
 from ...physics.resistance.sweep import resistance_curve
 from ..catalog import Effect, Parameter, get_effect
+from ..condition_docs import number_doc
 from ..metrics import Band
 from ..model import KindModel, Measurement
 from .roll_decay import loading_from
@@ -73,13 +74,6 @@ SYNTH_KEYS = ("speeds_mps", "froude_volume_range", "n_speeds")
 #: Highest Fn_vol of the shipped pre-planing table (its 2.0 column is withheld, see preplaning.py).
 PREPLANING_TOP = MERCIER_SAVITSKY_1973.fn_volume[-1]
 MIN_SPEEDS = 3
-
-
-def _doc(unit: str, description: str, *, lower: float | None = None, upper: float | None = None,
-         lower_strict: bool = False, upper_strict: bool = False) -> dict:
-    """A condition key's documentation, in the shape of validation.conditions.KEY_DOCS."""
-    return {"type": "number", "unit": unit, "description": description, "lower": lower, "upper": upper,
-            "lower_strict": lower_strict, "upper_strict": upper_strict, "required": False}
 
 
 class ExtendedOptions(ResistanceOptions):
@@ -208,17 +202,17 @@ class ResistanceModel(KindModel):
     condition_keys = MODEL_KEYS
     #: The keys of this kind not documented in validation.conditions.KEY_DOCS (same shape).
     condition_docs = {
-        "displacement_kg": _doc("kg", "mass displacement, with Savitsky's inputs given directly (no loading)",
+        "displacement_kg": number_doc("kg", "mass displacement, with Savitsky's inputs given directly (no loading)",
                                 lower=0.0, lower_strict=True),
-        "lcg_m": _doc("m", "alias of LCG_m: G forward of the transom along the keel (Savitsky)", lower=0.0,
+        "lcg_m": number_doc("m", "alias of LCG_m: G forward of the transom along the keel (Savitsky)", lower=0.0,
                       lower_strict=True),
-        "vcg_m": _doc("m", "alias of VCG_m: G above the keel (Savitsky)", lower=0.0),
-        "length_m": _doc("m", "waterline length for Froude numbers and the appendage friction; default the "
+        "vcg_m": number_doc("m", "alias of VCG_m: G above the keel (Savitsky)", lower=0.0),
+        "length_m": number_doc("m", "waterline length for Froude numbers and the appendage friction; default the "
                               "at-rest waterline length (hull and loading) or the hull's length", lower=0.0,
                          lower_strict=True),
-        "thrust_angle_deg": _doc("deg", "thrust line to the keel, bow up +; default 0", lower=-45.0, upper=45.0,
+        "thrust_angle_deg": number_doc("deg", "thrust line to the keel, bow up +; default 0", lower=-45.0, upper=45.0,
                                  lower_strict=True, upper_strict=True),
-        "thrust_offset_m": _doc("m", "thrust line below G, normal to it; default 0"),
+        "thrust_offset_m": number_doc("m", "thrust line below G, normal to it; default 0"),
     }
 
     def prepare(self, hull, conditions: dict, measurement: Measurement) -> ResistancePrep:

@@ -26,6 +26,7 @@ from ...physics.loading import Loading
 from ...physics.roll.ikeda import lift_damping, roll_geometry
 from ...physics.stability.gz import gz_curve
 from ..catalog import Effect, Parameter
+from ..condition_docs import choice_doc
 from ..decay_table import decay_table
 from ..metrics import Band, envelope, series_metrics
 from ..model import KindModel, Measurement
@@ -85,10 +86,9 @@ class RollDecayModel(KindModel):
     base_title = "linear restoring (hydrostatic GM, dry inertia) + linear damping fitted to the data"
     record_parameters = ("phi_start_deg", "rate_start_degps")
     condition_keys = ("loading", "speed_mps", "water", "mounting")
-    condition_docs = {"mounting": {
-        "type": "string", "enum": ["free", "rig"], "default": "free", "required": False,
-        "description": "how the model was held: free (floating free, or a ship at sea) or rig (on a roll "
-                       "rig's bearing, where dry friction is physical)"}}
+    condition_docs = {"mounting": choice_doc(("free", "rig"), "how the model was held: free (floating free, or a ship "
+                                                              "at sea) or rig (on a roll rig's bearing, where dry "
+                                                              "friction is physical)", default="free")}
 
     def prepare(self, hull, conditions: dict, measurement: Measurement) -> RollDecayPrep:
         loading = loading_from(conditions)

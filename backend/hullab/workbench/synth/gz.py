@@ -46,6 +46,7 @@ import numpy as np
 from scipy.interpolate import PchipInterpolator
 from scipy.optimize import brentq, root
 
+from ..condition_docs import choice_doc
 from ..kinds.roll_decay import loading_from
 from ..model import Measurement
 from ...physics.errors import InputError
@@ -57,10 +58,10 @@ CONDITION_DOCS = {
     "heels_deg": {"type": "any", "required": False,
                   "description": "GZ synth: the heels of the test [deg], at least three within -90..90; default 0, 5, "
                                  "..., 60"},
-    "truth_hull": {"type": "string", "enum": ["stations", "smooth"], "default": "stations", "required": False,
-                   "description": "GZ synth: the body the truth floats: 'stations', the stations as a stepped hull "
-                                  "(what the station model integrates), or 'smooth', a smooth loft through them (then "
-                                  "the model's own discretisation shows, about 0.1-1 % of GZmax)"},
+    "truth_hull": choice_doc(("stations", "smooth"), "GZ synth: the body the truth floats: 'stations', the stations as a "
+                                                     "stepped hull (what the station model integrates), or 'smooth', a smooth "
+                                                     "loft through them (then the model's own discretisation shows, about "
+                                                     "0.1-1 % of GZmax)", default="stations"),
 }
 
 

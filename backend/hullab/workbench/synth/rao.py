@@ -66,23 +66,18 @@ from ...physics.hydrostatics import hydrostatics
 from ...physics.roll.ikeda import roll_geometry
 from ...physics.seakeeping.roll import _transfer
 from ...physics.seakeeping.sections import hull_section_coefficients
+from ..condition_docs import number_doc
 from ..kinds.roll_decay import loading_from
 from ..model import Measurement
 from ...physics.errors import InputError
 
 #: The truth simulator's own condition keys (validation.conditions.synth_keys).
 CONDITION_DOCS = {
-    "omega_min_radps": {"type": "number", "unit": "rad/s", "lower": 0.0, "upper": None, "lower_strict": True,
-                        "upper_strict": False, "required": False,
-                        "description": "lowest wave frequency; default roll 0.45 sqrt(C44/I44), heave and pitch "
-                                       "lambda = 3 L"},
-    "omega_max_radps": {"type": "number", "unit": "rad/s", "lower": 0.0, "upper": None, "lower_strict": True,
-                        "upper_strict": False, "required": False,
-                        "description": "highest wave frequency; default roll 1.5 sqrt(C44/I44), heave and pitch "
-                                       "lambda = 0.4 L"},
-    "n_omega": {"type": "number", "unit": "-", "lower": 5.0, "upper": 400.0, "lower_strict": False,
-                "upper_strict": False, "required": False,
-                "description": "number of equally spaced wave frequencies; default 40"},
+    "omega_min_radps": number_doc("rad/s", "lowest wave frequency; default roll 0.45 sqrt(C44/I44), heave and "
+                                           "pitch lambda = 3 L", lower=0.0, lower_strict=True),
+    "omega_max_radps": number_doc("rad/s", "highest wave frequency; default roll 1.5 sqrt(C44/I44), heave and "
+                                           "pitch lambda = 0.4 L", lower=0.0, lower_strict=True),
+    "n_omega": number_doc("-", "number of equally spaced wave frequencies; default 40", lower=5.0, upper=400.0),
 }
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(8)

@@ -56,6 +56,7 @@ from scipy.optimize import brentq
 
 from ...physics.constants import G, NU_FRESH, NU_SEA, RHO_FRESH, RHO_SEA
 from ...physics.resistance.preplaning import MERCIER_SAVITSKY_1973
+from ..condition_docs import number_doc
 from ..kinds.resistance import craft_from_conditions
 from ..model import Measurement
 from ...physics.errors import InputError
@@ -68,8 +69,7 @@ CONDITION_DOCS = {
     "froude_volume_range": {"type": "array", "required": False, "unit": "-",
                             "description": "[low, high] volume Froude numbers V/sqrt(g vol^(1/3)) of the "
                                            "default speeds; default [2.0, 5.0] (planing)"},
-    "n_speeds": {"type": "number", "unit": "-", "description": "number of default speeds; default 20", "lower": 3.0,
-                 "upper": 500.0, "lower_strict": False, "upper_strict": False, "required": False},
+    "n_speeds": number_doc("-", "number of default speeds; default 20", lower=3.0, upper=500.0),
 }
 DEFAULT_FN_RANGE = (2.0, 5.0)
 DEFAULT_N = 20

@@ -1,18 +1,13 @@
 """Initial schema: hulls, jobs, worker_heartbeats, app_meta.
 
-Revision ID: 0001_initial
-Revises:
-Create Date: 2026-12-13
+Created 2026-12-13.
 """
 from __future__ import annotations
 
 import sqlalchemy as sa
 from alembic import op
 
-revision = "0001_initial"
-down_revision = None
-branch_labels = None
-depends_on = None
+revision, down_revision = "0001_initial", None  # alembic reads these two names
 
 
 def upgrade() -> None:

@@ -1,18 +1,13 @@
 """Job fan-out: a job_parts table and jobs.parts_total / jobs.parts_done.
 
-Revision ID: 0002_job_parts
-Revises: 0001_initial
-Create Date: 2026-12-20
+Created 2026-12-20.
 """
 from __future__ import annotations
 
 import sqlalchemy as sa
 from alembic import op
 
-revision = "0002_job_parts"
-down_revision = "0001_initial"
-branch_labels = None
-depends_on = None
+revision, down_revision = "0002_job_parts", "0001_initial"  # alembic reads these two names
 
 
 def upgrade() -> None:

@@ -1,18 +1,13 @@
 """Validation studies (issue 6): studies, study_iterations, study_diagnoses.
 
-Revision ID: 0003_studies
-Revises: 0002_job_parts
-Create Date: 2026-12-27
+Created 2026-12-27.
 """
 from __future__ import annotations
 
 import sqlalchemy as sa
 from alembic import op
 
-revision = "0003_studies"
-down_revision = "0002_job_parts"
-branch_labels = None
-depends_on = None
+revision, down_revision = "0003_studies", "0002_job_parts"  # alembic reads these two names
 
 
 def upgrade() -> None:

@@ -1,18 +1,13 @@
 """Multi-record validation studies (issue 10): studies.records.
 
-Revision ID: 0004_study_records
-Revises: 0003_studies
-Create Date: 2026-12-19
+Created 2026-12-19.
 """
 from __future__ import annotations
 
 import sqlalchemy as sa
 from alembic import op
 
-revision = "0004_study_records"
-down_revision = "0003_studies"
-branch_labels = None
-depends_on = None
+revision, down_revision = "0004_study_records", "0003_studies"  # alembic reads these two names
 
 
 def upgrade() -> None:

@@ -51,6 +51,18 @@ def _P(name, unit, default, lo, hi, desc, integer=False, optional=False) -> Para
 
 _NST = lambda d: _P("n_stations", "", d, 3, 401, "number of stations, equally spaced", True)  # noqa: E731
 
+
+
+def _wigley_parameters(length: float, breadth: float, draft: float, depth: float, depth_text: str) -> tuple:
+    """A Wigley hull's parameters with these defaults."""
+    return (_P("length_m", "m", length, 0.1, 1000.0, "length"),
+            _P("breadth_m", "m", breadth, 0.01, 200.0, "waterline breadth"),
+            _P("draft_m", "m", draft, 0.005, 100.0, "design draft"),
+            _P("depth_m", "m", depth, 0.01, 100.0, depth_text),
+            _NST(41),
+            _P("points", "", 31, 5, 201, "points per section", True))
+
+
 GENERATORS: dict[str, GeneratorSpec] = {
     "box": GeneratorSpec(box, "Box barge", (
         _P("length_m", "m", 10.0, 0.01, 1000.0, "length"),
@@ -59,22 +71,11 @@ GENERATORS: dict[str, GeneratorSpec] = {
         _P("draft_m", "m", None, 0.001, 100.0, "design draft (metadata; default D/2)", optional=True),
         _NST(21),
     ), "rectangular sections; analytic hydrostatics"),
-    "wigley": GeneratorSpec(wigley, "Wigley parabolic hull", (
-        _P("length_m", "m", 4.0, 0.1, 1000.0, "length"),
-        _P("breadth_m", "m", 0.4, 0.01, 200.0, "waterline breadth"),
-        _P("draft_m", "m", 0.25, 0.005, 100.0, "design draft"),
-        _P("depth_m", "m", 0.4, 0.01, 100.0, "depth (wall-sided above the waterline)"),
-        _NST(41),
-        _P("points", "", 31, 5, 201, "points per section", True),
-    ), "y = B/2 (1 - xi^2)(1 - zeta^2); V = 4/9 LBT"),
-    "wigley1": GeneratorSpec(wigley1, "Wigley I (Journee 1992)", (
-        _P("length_m", "m", 3.0, 0.1, 1000.0, "length"),
-        _P("breadth_m", "m", 0.3, 0.01, 200.0, "waterline breadth"),
-        _P("draft_m", "m", 0.1875, 0.005, 100.0, "design draft"),
-        _P("depth_m", "m", 0.25, 0.01, 100.0, "depth (assumed; wall-sided above the waterline)"),
-        _NST(41),
-        _P("points", "", 31, 5, 201, "points per section", True),
-    ), "TU Delft report 909 Wigley I: Cb 0.561, Cm 0.909"),
+    "wigley": GeneratorSpec(wigley, "Wigley parabolic hull", _wigley_parameters(
+        4.0, 0.4, 0.25, 0.4, "depth (wall-sided above the waterline)"), "y = B/2 (1 - xi^2)(1 - zeta^2); V = 4/9 LBT"),
+    "wigley1": GeneratorSpec(wigley1, "Wigley I (Journee 1992)", _wigley_parameters(
+        3.0, 0.3, 0.1875, 0.25, "depth (assumed; wall-sided above the waterline)"),
+        "TU Delft report 909 Wigley I: Cb 0.561, Cm 0.909"),
     "v_planing": GeneratorSpec(v_planing, "Hard-chine V (planing) hull", (
         _P("length_m", "m", 0.64, 0.1, 200.0, "length (transom to stem)"),
         _P("chine_beam_m", "m", 0.18, 0.01, 50.0, "beam over the chines"),

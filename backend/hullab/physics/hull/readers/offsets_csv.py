@@ -101,6 +101,15 @@ def point_locator(sections: Sequence[Section], tags: list[list[object]],
     return locate
 
 
+def validated_sections(points: Sequence[Point], where: Callable[[object, str | None], str],
+                       span: Callable[[object, object], str], root: str) -> list[Section]:
+    """Stations from points, validated with every error naming the source rows (see
+    :func:`point_locator`)."""
+    sections, tags = build_sections(points, where)
+    validate_sections(sections, point_locator(sections, tags, where, span, root))
+    return sections
+
+
 def _parse_number(text: str, line: int, column: str) -> float:
     loc = f"line {line}, column {column}"
     s = text.strip()
@@ -162,9 +171,6 @@ def read_offsets_csv(data: bytes | str, name: str) -> Hull:
     def where(tag: object, column: str | None) -> str:
         return f"line {tag}" + (f", column {column}" if column else "")
 
-    sections, tags = build_sections(points, where)
-
-    locate = point_locator(sections, tags, where, lambda a, b: f"lines {a}-{b}", "file")
-    validate_sections(sections, locate)
+    sections = validated_sections(points, where, lambda a, b: f"lines {a}-{b}", "file")
     return Hull(name=name or "hull", sections=tuple(sections),
                 metadata={"source_format": "offsets_csv", "draft_m": None, "warnings": []})

@@ -25,7 +25,7 @@ import numpy as np
 
 from ..types import Hull, HullError, Section
 from ..validate import validate_sections
-from .offsets_csv import COLUMNS, Point, build_sections, decode_text, point_locator
+from .offsets_csv import COLUMNS, Point, decode_text, validated_sections
 
 STATION_KEYS = ("x_m", "y_m", "z_m")
 TOP_KEYS = ("name", "metadata", "stations")
@@ -51,6 +51,16 @@ def _unknown_keys(obj: dict, allowed: tuple[str, ...], path: str) -> None:
                                         f"expected {', '.join(allowed)}")
 
 
+def _object_with(obj: Any, keys, path: str) -> None:
+    """``obj`` is an object holding exactly ``keys``."""
+    if not isinstance(obj, dict):
+        raise HullError(path, f"must be an object with x_m, y_m, z_m, got {type(obj).__name__}")
+    _unknown_keys(obj, keys, path)
+    for k in keys:
+        if k not in obj:
+            raise HullError(path, f"missing key {k!r}")
+
+
 def _from_stations(doc: dict) -> list[Section]:
     stations = doc["stations"]
     if not isinstance(stations, list):
@@ -58,12 +68,7 @@ def _from_stations(doc: dict) -> list[Section]:
     out: list[Section] = []
     for i, st in enumerate(stations):
         p = f"stations[{i}]"
-        if not isinstance(st, dict):
-            raise HullError(p, f"must be an object with x_m, y_m, z_m, got {type(st).__name__}")
-        _unknown_keys(st, STATION_KEYS, p)
-        for k in STATION_KEYS:
-            if k not in st:
-                raise HullError(p, f"missing key {k!r}")
+        _object_with(st, STATION_KEYS, p)
         x = _number(st["x_m"], f"{p}.x_m")
         cols = {}
         for k in ("y_m", "z_m"):
@@ -108,12 +113,7 @@ def read_offsets_json(data: bytes | str, name: str) -> Hull:
         points: list[Point] = []
         for i, pt in enumerate(doc):
             p = f"[{i}]"
-            if not isinstance(pt, dict):
-                raise HullError(p, f"must be an object with x_m, y_m, z_m, got {type(pt).__name__}")
-            _unknown_keys(pt, COLUMNS, p)
-            for k in COLUMNS:
-                if k not in pt:
-                    raise HullError(p, f"missing key {k!r}")
+            _object_with(pt, COLUMNS, p)
             x, y, z = (_number(pt[k], f"{p}.{k}", half_breadth=(k == "y_m")) for k in COLUMNS)
             points.append((x, y, z, i))
         if not points:
@@ -122,10 +122,7 @@ def read_offsets_json(data: bytes | str, name: str) -> Hull:
         def where(tag: object, column: str | None) -> str:
             return f"[{tag}]" + (f".{column}" if column else "")
 
-        sections, tags = build_sections(points, where)
-
-        locate = point_locator(sections, tags, where, lambda a, b: f"[{a}]-[{b}]", "json")
-        validate_sections(sections, locate)
+        sections = validated_sections(points, where, lambda a, b: f"[{a}]-[{b}]", "json")
         json_name = None
     else:
         raise HullError("json", f"expected an object with \"stations\" or a list of points, "

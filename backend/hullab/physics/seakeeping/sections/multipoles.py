@@ -39,8 +39,29 @@ def _gauss_quarter(n: int) -> tuple[np.ndarray, np.ndarray]:
     return 0.25 * np.pi * (x + 1.0), 0.25 * np.pi * w
 
 
+#: The radiation coefficients of every section table, in this order.
+RADIATION = ("a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24", "a42", "b42")
+
+
 @dataclass(frozen=True)
-class SectionCoefficients:
+class _Radiation:
+    """Added mass a_ij and damping b_ij over the frequencies ``omega_radps``."""
+
+    omega_radps: np.ndarray
+    a22: np.ndarray
+    b22: np.ndarray
+    a33: np.ndarray
+    b33: np.ndarray
+    a44: np.ndarray
+    b44: np.ndarray
+    a24: np.ndarray
+    b24: np.ndarray
+    a42: np.ndarray
+    b42: np.ndarray
+
+
+@dataclass(frozen=True)
+class SectionCoefficients(_Radiation):
     """2D added mass [kg/m, kg m/m, kg m^2/m] and damping [kg/(m s) ...] of one section over w.
 
     Modes: 2 sway (y, port), 3 heave (z, up), 4 roll (about +x through the waterline point O,
@@ -51,17 +72,6 @@ class SectionCoefficients:
     infinite in 2D (returned as ``inf``); at w = inf all damping is zero.
     """
 
-    omega_radps: np.ndarray
-    a22: np.ndarray
-    b22: np.ndarray
-    a33: np.ndarray
-    b33: np.ndarray
-    a44: np.ndarray
-    b44: np.ndarray
-    a24: np.ndarray
-    b24: np.ndarray
-    a42: np.ndarray
-    b42: np.ndarray
     wave_amplitude_ratio_heave: np.ndarray
     wave_amplitude_ratio_sway: np.ndarray
     wave_amplitude_ratio_roll: np.ndarray
@@ -72,21 +82,10 @@ class SectionCoefficients:
 
 
 @dataclass(frozen=True)
-class HullSectionCoefficients:
+class HullSectionCoefficients(_Radiation):
     """Sectional coefficients of every station of a hull at a draft: arrays (n_stations, n_w)."""
 
     x_m: np.ndarray
-    omega_radps: np.ndarray
-    a22: np.ndarray
-    b22: np.ndarray
-    a33: np.ndarray
-    b33: np.ndarray
-    a44: np.ndarray
-    b44: np.ndarray
-    a24: np.ndarray
-    b24: np.ndarray
-    a42: np.ndarray
-    b42: np.ndarray
     beam_m: np.ndarray
     draft_m: np.ndarray
     area_m2: np.ndarray
@@ -99,9 +98,9 @@ class HullSectionCoefficients:
         """Coefficients of station ``i`` as a :class:`SectionCoefficients`."""
         nan = np.full(len(self.omega_radps), np.nan)
         return SectionCoefficients(
-            self.omega_radps, self.a22[i], self.b22[i], self.a33[i], self.b33[i],
-            self.a44[i], self.b44[i], self.a24[i], self.b24[i], self.a42[i], self.b42[i],
-            nan, nan, nan, self.mappings[i], self.rho, self.g)
+            omega_radps=self.omega_radps, **{k: getattr(self, k)[i] for k in RADIATION},
+            wave_amplitude_ratio_heave=nan, wave_amplitude_ratio_sway=nan, wave_amplitude_ratio_roll=nan,
+            mapping=self.mappings[i], rho=self.rho, g=self.g)
 
 
 def _solve_batch(scales: np.ndarray, coefs: np.ndarray, omegas: np.ndarray, rho: float,
@@ -335,9 +334,9 @@ def mapped_section_coefficients(mapping: ConformalMap, omegas_radps, *, rho: flo
     w = _check_omegas(omegas_radps)
     r = _coefficients_for_maps([mapping], w, rho, g, n_terms)
     return SectionCoefficients(
-        w, r["a22"][0], r["b22"][0], r["a33"][0], r["b33"][0], r["a44"][0], r["b44"][0],
-        r["a24"][0], r["b24"][0], r["a42"][0], r["b42"][0], r["A3"][0], r["A2"][0], r["A4"][0],
-        mapping, rho, g, mapping.warnings)
+        omega_radps=w, **{k: r[k][0] for k in RADIATION}, wave_amplitude_ratio_heave=r["A3"][0],
+        wave_amplitude_ratio_sway=r["A2"][0], wave_amplitude_ratio_roll=r["A4"][0], mapping=mapping, rho=rho, g=g,
+        warnings=mapping.warnings)
 
 
 def _map_section(y_half, z_up, draft_m: float, n_map: int) -> ConformalMap:
@@ -393,5 +392,5 @@ def hull_section_coefficients(hull, draft_m: float, omegas_radps, *, rho: float 
     draft = np.array([0.0 if m.degenerate else m.draft_m for m in maps])
     area = np.array([0.0 if m.degenerate else m.area_m2 for m in maps])
     return HullSectionCoefficients(
-        hull.x, w, r["a22"], r["b22"], r["a33"], r["b33"], r["a44"], r["b44"], r["a24"],
-        r["b24"], r["a42"], r["b42"], beam, draft, area, tuple(maps), rho, g, tuple(msgs))
+        omega_radps=w, **{k: r[k] for k in RADIATION}, x_m=hull.x, beam_m=beam, draft_m=draft, area_m2=area,
+        mappings=tuple(maps), rho=rho, g=g, warnings=tuple(msgs))

@@ -11,8 +11,7 @@ from ...errors import InputError
 from ...hull.types import Hull
 from ...loading import Loading
 from .. import sgisc_tables as tables
-from .formulas import _crest_fractions, r_pr
-from .ship import Particulars, _clean, _gm_series, _resolve, _stats, _volume_to_depth, _waterplane_inertia
+from .ship import Particulars, _clean, _ship_and_rpr, _gm_series, _stats, _volume_to_depth, _waterplane_inertia
 
 
 @dataclass
@@ -54,13 +53,11 @@ def level1(hull: Hull, loading: Loading, *, speed_mps: float, bilge_keel_area_m2
     t0 = time.perf_counter()
     if method not in ("auto", "waterplane_inertia", "wave_gm"):
         raise InputError("method", f"must be 'auto', 'waterplane_inertia' or 'wave_gm', got {method!r}")
-    fractions = _crest_fractions(crest_positions)
-    ship = _resolve(hull, loading, speed_mps=speed_mps, bilge_keel_area_m2=bilge_keel_area_m2,
-                    sharp_bilge=sharp_bilge, length_m=length_m, breadth_m=breadth_m, depth_m=depth_m,
-                    full_load_draft_m=full_load_draft_m, midship_coefficient=midship_coefficient)
+    ship, fractions, warnings, (rpr, a_k) = _ship_and_rpr(
+        hull, loading, crest_positions, speed_mps=speed_mps, bilge_keel_area_m2=bilge_keel_area_m2, sharp_bilge=sharp_bilge,
+        length_m=length_m, breadth_m=breadth_m, depth_m=depth_m, full_load_draft_m=full_load_draft_m,
+        midship_coefficient=midship_coefficient)
     p = ship.p
-    warnings = list(ship.warnings)
-    rpr, a_k = r_pr(p.midship_coefficient, p.bilge_keel_area_m2, p.length_m, p.breadth_m, p.sharp_bilge)
     half = p.length_m * tables.S_W / 2.0
     d, D, d_full = p.draft_m, p.depth_m, p.full_load_draft_m
     dd_h = min(D - d, half)

@@ -13,8 +13,8 @@ from ...errors import InputError
 from ...hull.types import Hull
 from ...loading import Loading
 from .. import sgisc_tables as tables
-from .formulas import _crest_fractions, _positive, r_pr, roll_period_is_code, v_pr
-from .ship import Particulars, _clean, _gm_series, _resolve, _stats
+from .formulas import _positive, roll_period_is_code, v_pr
+from .ship import Particulars, _clean, _ship_and_rpr, _gm_series, _stats
 
 
 @dataclass
@@ -104,14 +104,12 @@ def level2_c1(hull: Hull, loading: Loading, *, speed_mps: float, bilge_keel_area
     """
     t0 = time.perf_counter()
     _positive("r_pr1", r_pr1)
-    fractions = _crest_fractions(crest_positions)
     cases = _wave_case_list(wave_cases)
-    ship = _resolve(hull, loading, speed_mps=speed_mps, bilge_keel_area_m2=bilge_keel_area_m2,
-                    sharp_bilge=sharp_bilge, length_m=length_m, breadth_m=breadth_m, depth_m=depth_m,
-                    full_load_draft_m=full_load_draft_m, midship_coefficient=midship_coefficient)
+    ship, fractions, warnings, (rpr, _) = _ship_and_rpr(
+        hull, loading, crest_positions, speed_mps=speed_mps, bilge_keel_area_m2=bilge_keel_area_m2, sharp_bilge=sharp_bilge,
+        length_m=length_m, breadth_m=breadth_m, depth_m=depth_m, full_load_draft_m=full_load_draft_m,
+        midship_coefficient=midship_coefficient)
     p = ship.p
-    warnings = list(ship.warnings)
-    rpr, _ = r_pr(p.midship_coefficient, p.bilge_keel_area_m2, p.length_m, p.breadth_m, p.sharp_bilge)
     t_phi, t_src = _roll_period(p, roll_period_s, loading.kxx_m, warnings)
     rows: list[WaveCaseRow] = []
     n_bal = 0

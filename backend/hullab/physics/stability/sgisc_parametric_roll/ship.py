@@ -18,7 +18,7 @@ from ...hydrostatics import hydrostatics, perpendiculars, plane_offset, referenc
 from ...loading import Loading
 from ...section_integrals import StationGeometry, clip_stations, integrate
 from ...waves import RegularWave
-from .formulas import _nonnegative, _positive
+from .formulas import _crest_fractions, _nonnegative, _positive, r_pr
 
 
 @dataclass(frozen=True)
@@ -124,6 +124,16 @@ def _resolve(hull: Hull, loading: Loading, *, speed_mps, bilge_keel_area_m2, sha
         LCG_m=float(cond.g[0]), bilge_keel_area_m2=float(bilge_keel_area_m2), sharp_bilge=bool(sharp_bilge),
         speed_mps=float(speed_mps), froude_number=float(speed_mps) / math.sqrt(G * L), sources=sources)
     return _Ship(hull, loading, geom, cond, x_ref, p, warnings)
+
+
+def _ship_and_rpr(hull: Hull, loading: Loading, crest_positions, **inputs):
+    """The resolved ship (:func:`_resolve` of ``inputs``), its warnings, (R_PR, A_k) and the
+    crest positions (:func:`._crest_fractions`)."""
+    fractions = _crest_fractions(crest_positions)
+    ship = _resolve(hull, loading, **inputs)
+    p = ship.p
+    return ship, fractions, list(ship.warnings), r_pr(p.midship_coefficient, p.bilge_keel_area_m2, p.length_m, p.breadth_m,
+                                           p.sharp_bilge)
 
 
 def _gm_from_balance(geom: StationGeometry, bal: Balance, zeta, g: np.ndarray, volume: float) -> float:

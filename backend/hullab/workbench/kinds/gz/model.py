@@ -12,16 +12,12 @@ from ....physics.errors import InputError
 from ....physics.loading import Loading
 from ....physics.stability.gz import gz_curve
 from ...catalog import Effect, Parameter
+from ...condition_docs import number_doc
 from ...metrics import Band
 from ...model import KindModel, Measurement
 from ..roll_decay import loading_from
 from .estimates import _start
 from .families import HELD, _curve, physical_parameters
-
-
-def _num_doc(unit: str, description: str, lower=None, upper=None) -> dict:
-    return {"type": "number", "unit": unit, "description": description, "lower": lower, "upper": upper,
-            "lower_strict": False, "upper_strict": False, "required": False}
 
 
 @dataclass
@@ -63,18 +59,17 @@ class GZModel(KindModel):
     condition_keys = ("loading", "trim", "speed_mps", "wave_length_m", "wave_height_m", "wave_crest_x_over_L",
                       "running_sinkage_m", "running_trim_deg")
     condition_docs = {
-        "speed_mps": _num_doc("m/s", "GZ: speed of the heel test; 0 means at rest (then the running attitude does "
+        "speed_mps": number_doc("m/s", "GZ: speed of the heel test; 0 means at rest (then the running attitude does "
                                      "not apply); omitted: unknown", lower=0.0),
-        "wave_length_m": {"type": "number", "unit": "m", "description": "GZ: length of the wave of gz.wave_profile; "
-                          "default the hull length", "lower": 0.0, "upper": None, "lower_strict": True,
-                          "upper_strict": False, "required": False},
-        "wave_height_m": _num_doc("m", "GZ: measured wave height; holds gz.wave_profile's wave_height_m (not fitted)",
+        "wave_length_m": number_doc("m", "GZ: length of the wave of gz.wave_profile; default the hull "
+                                         "length", lower=0.0, lower_strict=True),
+        "wave_height_m": number_doc("m", "GZ: measured wave height; holds gz.wave_profile's wave_height_m (not fitted)",
                                   lower=0.0),
-        "wave_crest_x_over_L": _num_doc("-", "GZ: measured crest position / hull length from the hull origin; holds "
+        "wave_crest_x_over_L": number_doc("-", "GZ: measured crest position / hull length from the hull origin; holds "
                                              "gz.wave_profile's crest_x_over_L (not fitted)"),
-        "running_sinkage_m": _num_doc("m", "GZ: measured running sinkage at the LCG, down +; holds "
+        "running_sinkage_m": number_doc("m", "GZ: measured running sinkage at the LCG, down +; holds "
                                            "gz.running_attitude's sinkage_m (not fitted)"),
-        "running_trim_deg": _num_doc("deg", "GZ: measured running trim (absolute, bow up +); holds "
+        "running_trim_deg": number_doc("deg", "GZ: measured running trim (absolute, bow up +); holds "
                                             "gz.running_attitude's trim_deg (not fitted)", lower=-45.0, upper=45.0),
     }
 
