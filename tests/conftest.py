@@ -85,12 +85,17 @@ def client_without_worker(app) -> Iterator[TestClient]:
         yield test_client
 
 
-@pytest.fixture
-def stored_hull_id(database) -> int:
+def store_hull(database: Database, hull: Hull, source: str) -> int:
+    """Add ``hull`` to the test database (committed); returns its id."""
     with database.session() as session:
-        record = add_hull(session, box_hull(), source="test:box")
+        record = add_hull(session, hull, source=source)
         session.commit()
         return record.id
+
+
+@pytest.fixture
+def stored_hull_id(database) -> int:
+    return store_hull(database, box_hull(), "test:box")
 
 
 @pytest.fixture

@@ -27,30 +27,32 @@ def pg_bin(name: str) -> str | None:
 
 HAVE_PG_REDIS = bool(pg_bin("initdb") and pg_bin("pg_ctl") and shutil.which("redis-server"))
 
-requires_bem = pytest.mark.skipif(
-    not HAVE_BEM and not ON_CI,
+
+def _optional_part(present: bool, reason: str, ci_failure: str):
+    """The skip marker and the module guard for one optional part, by the rule above: the marker
+    skips a test, ``require_module()`` a whole module, only when the part is absent and ``CI`` is
+    unset; under CI the guard fails the module with ``ci_failure``."""
+    marker = pytest.mark.skipif(not present and not ON_CI, reason=reason)
+
+    def require_module() -> None:
+        """For a module that needs the part throughout: skip it off CI, fail it under CI."""
+        if present:
+            return
+        if ON_CI:
+            pytest.fail(ci_failure, pytrace=False)
+        pytest.skip(reason, allow_module_level=True)
+
+    return marker, require_module
+
+
+requires_bem, require_bem_module = _optional_part(
+    HAVE_BEM,
     reason="needs Capytaine (pip install -e '.[bem]'), absent on this developer machine; never skipped "
-           "under CI, which installs it (there a missing Capytaine fails the test)")
+           "under CI, which installs it (there a missing Capytaine fails the test)",
+    ci_failure="capytaine is not installed but CI is set (pip install -e '.[bem]')")
 
-requires_pg_redis = pytest.mark.skipif(
-    not HAVE_PG_REDIS and not ON_CI,
+requires_pg_redis, require_pg_redis_module = _optional_part(
+    HAVE_PG_REDIS,
     reason="needs the Debian postgresql and redis-server binaries, absent on this developer machine; never "
-           "skipped under CI, which installs them (there their absence fails the test)")
-
-
-def require_pg_redis_module() -> None:
-    """For a module that needs PostgreSQL and Redis throughout: skip it off CI, fail it under CI."""
-    if HAVE_PG_REDIS:
-        return
-    if ON_CI:
-        pytest.fail("postgresql/redis binaries not installed but CI is set: .ci/run installs them", pytrace=False)
-    pytest.skip(requires_pg_redis.kwargs["reason"], allow_module_level=True)
-
-
-def require_bem_module() -> None:
-    """For a module that needs Capytaine throughout: skip it off CI, fail it under CI."""
-    if HAVE_BEM:
-        return
-    if ON_CI:
-        pytest.fail("capytaine is not installed but CI is set (pip install -e '.[bem]')", pytrace=False)
-    pytest.skip(requires_bem.kwargs["reason"], allow_module_level=True)
+           "skipped under CI, which installs them (there their absence fails the test)",
+    ci_failure="postgresql/redis binaries not installed but CI is set: .ci/run installs them")

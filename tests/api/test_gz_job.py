@@ -6,6 +6,7 @@ import io
 import numpy as np
 import pytest
 
+from tests.api.helpers import assert_params_refused, mutated, run_job, submit_job
 from tests.conftest import wait_for_job
 
 
@@ -20,10 +21,7 @@ def test_gz_job_result_matches_box_closed_form(client, stored_hull_id):
     tan(phi) <= 2T/B = 0.5, so GZ = sin(phi)(GM + BM tan^2/2) with BM = B^2/(12T) and
     GM = T/2 + BM - KG (docs/notes/stability.md §4), within 1e-6 m; result arrays, derived values, criteria rows,
     units and equilibrium as the REST contract lists them."""
-    r = client.post("/api/v1/jobs", json={"kind": "gz", "params": gz_params(stored_hull_id)})
-    assert r.status_code == 202, r.text
-    job = wait_for_job(client, r.json()["job_id"])
-    assert job["status"] == "succeeded", job["error"]
+    job = run_job(client, "gz", gz_params(stored_hull_id))
     res = job["result"]
     heel = np.array(res["heel_deg"])
     gz = np.array(res["gz_m"], dtype=float)
@@ -48,8 +46,7 @@ def test_gz_job_wave_overlay_and_csv(client, stored_hull_id):
     condition it is), equal to the JSON's. The crest-amidships curve is the primary one."""
     params = gz_params(stored_hull_id, heel_max_deg=40, heel_step_deg=5,
                        wave={"length_m": 10.0, "height_m": 0.5})
-    job = wait_for_job(client, client.post("/api/v1/jobs", json={"kind": "gz", "params": params}).json()["job_id"])
-    assert job["status"] == "succeeded", job["error"]
+    job = run_job(client, "gz", params)
     res = job["result"]
     assert set(res["overlay"]) == {"calm", "crest", "trough"}
     assert res["gz_m"] == res["overlay"]["crest"]["gz_m"]
@@ -67,10 +64,10 @@ def test_gz_job_wave_overlay_and_csv(client, stored_hull_id):
 
 def test_identical_gz_request_reuses_result(client, stored_hull_id):
     """Identical parameters reuse the stored result: same job id, reused = true, no new run."""
-    body = {"kind": "gz", "params": gz_params(stored_hull_id, heel_max_deg=30, heel_step_deg=10)}
-    first = client.post("/api/v1/jobs", json=body).json()
+    params = gz_params(stored_hull_id, heel_max_deg=30, heel_step_deg=10)
+    first = submit_job(client, "gz", params)
     wait_for_job(client, first["job_id"])
-    again = client.post("/api/v1/jobs", json=body).json()
+    again = submit_job(client, "gz", params)
     assert again["reused"] is True and again["job_id"] == first["job_id"]
 
 
@@ -92,22 +89,14 @@ def test_identical_gz_request_reuses_result(client, stored_hull_id):
 )
 def test_bad_gz_params_are_4xx_naming_the_field(client, stored_hull_id, mutate, field):
     """Bad params: a 4xx problem+json whose detail names the field; no job row is stored."""
-    params = gz_params(stored_hull_id)
-    mutate(params)
-    before = client.get("/api/v1/jobs").json()
-    r = client.post("/api/v1/jobs", json={"kind": "gz", "params": params})
-    assert 400 <= r.status_code < 500, r.text
-    assert r.headers["content-type"].startswith("application/problem+json")
-    assert field in r.json()["detail"]
-    assert client.get("/api/v1/jobs").json() == before
+    assert_params_refused(client, "gz", mutated(gz_params(stored_hull_id), mutate), field)
 
 
 def test_kn_cross_curves_job(client, stored_hull_id):
     """Kind ``kn``: KN of the conftest box (B 2 m, D 1 m) at T = 0.4, 0.5 m and 5, 10 deg is
     the wall-sided box formula with KG = 0 (tan(phi) <= 2T/B), within 1e-6 m; CSV one row per draft."""
     params = {"hull_id": stored_hull_id, "drafts_m": [0.4, 0.5], "heels_deg": [5.0, 10.0]}
-    job = wait_for_job(client, client.post("/api/v1/jobs", json={"kind": "kn", "params": params}).json()["job_id"])
-    assert job["status"] == "succeeded", job["error"]
+    job = run_job(client, "kn", params)
     kn = np.array(job["result"]["kn_m"])
     for i, t in enumerate([0.4, 0.5]):
         bm = 4.0 / (12 * t)

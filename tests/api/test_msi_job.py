@@ -7,11 +7,11 @@ import io
 
 import numpy as np
 import pytest
-from hullab.db.hulls import add_hull
 from hullab.physics.hull.generators import wigley1
 from hullab.physics.seakeeping.motion_sickness import msi_ohanlon_mccauley
 
-from tests.conftest import wait_for_job
+from tests.api.helpers import assert_params_refused, run_job, submit_job, wait_succeeded
+from tests.conftest import store_hull
 
 L = 60.0
 LOADING = {"draft_m": 3.75, "KG_m": 2.4, "kxx_m": 2.1, "kyy_m": 15.0}
@@ -24,10 +24,7 @@ BOW = {"x_m": 55.0, "y_m": 0.0, "z_m": 5.0, "label": "bow"}
 def ship_id(database) -> int:
     hull = wigley1(length_m=L, breadth_m=6.0, draft_m=3.75, depth_m=5.0, n_stations=21, points=11,
                    name="Wigley I x20")
-    with database.session() as session:
-        record = add_hull(session, hull, source="test:wigley1x20")
-        session.commit()
-        return record.id
+    return store_hull(database, hull, "test:wigley1x20")
 
 
 def msi_params(hull_id, **extra):
@@ -37,16 +34,8 @@ def msi_params(hull_id, **extra):
     return params
 
 
-def submit(client, params):
-    r = client.post("/api/v1/jobs", json={"kind": "msi", "params": params})
-    assert r.status_code == 202, r.text
-    return r.json()
-
-
-def run_job(client, params) -> dict:
-    job = wait_for_job(client, submit(client, params)["job_id"], timeout_s=60)
-    assert job["status"] == "succeeded", job["error"]
-    return job
+def run_msi(client, params) -> dict:
+    return run_job(client, "msi", params, timeout_s=60)
 
 
 def test_cg_against_bow_and_spectral_bookkeeping(client, ship_id):
@@ -58,7 +47,7 @@ def test_cg_against_bow_and_spectral_bookkeeping(client, ship_id):
     normalisation 0.7 %, grid 0.3-6 omega_p); the mean encounter frequency definition is
     stated; the point at G moves with heave alone (vertical RAO = |heave RAO| of the rao job
     on the same grid, within 1e-3: the rao job interpolates its sectional table, msi solves directly)."""
-    res = run_job(client, msi_params(ship_id))["result"]
+    res = run_msi(client, msi_params(ship_id))["result"]
     cg, bow = res["points"]
     assert (cg["label"], bow["label"]) == ("CG", "bow") and bow["x_m"] == 55.0 and bow["z_m"] == 5.0
     assert bow["rms_vertical_acceleration_mps2"] > 1.5 * cg["rms_vertical_acceleration_mps2"] > 0
@@ -76,10 +65,9 @@ def test_cg_against_bow_and_spectral_bookkeeping(client, ship_id):
     assert np.trapezoid(res["wave_spectrum_m2s"], omega) == pytest.approx(3.0**2 / 16, rel=0.02)
     assert "sqrt(m4/m2)" in res["msi_frequency"]["definition"]
     assert res["sea"]["Hs_m"] == 3.0 and res["sea"]["Tp_s"] == 8.0
-    r = client.post("/api/v1/jobs", json={"kind": "rao", "params": {
+    rao = run_job(client, "rao", {
         "hull_id": ship_id, "loading": LOADING, "speeds_mps": [5.0], "headings_deg": [180.0],
-        "omegas_radps": omega.tolist()}})
-    rao = wait_for_job(client, r.json()["job_id"], timeout_s=60)["result"]
+        "omegas_radps": omega.tolist()}, timeout_s=60)["result"]
     np.testing.assert_allclose(cg["vertical_rao"], rao["responses"][0]["heave"], rtol=0, atol=1e-3)
 
 
@@ -87,7 +75,7 @@ def test_msi_increases_with_hs_and_accelerations_scale_linearly(client, ship_id)
     """Linear responses: at fixed Tp and gamma the RMS acceleration scales with Hs exactly (rel
     1e-9) and the mean encounter frequency does not change; so MSI at the bow increases
     strictly with Hs (2, 3, 4 m)."""
-    results = [run_job(client, msi_params(ship_id, sea={**SEA, "Hs_m": hs}))["result"]
+    results = [run_msi(client, msi_params(ship_id, sea={**SEA, "Hs_m": hs}))["result"]
                for hs in (2.0, 3.0, 4.0)]
     bows = [r["points"][1] for r in results]
     assert bows[0]["msi_percent"] < bows[1]["msi_percent"] < bows[2]["msi_percent"]
@@ -101,7 +89,7 @@ def test_iso2631_boundary_at_2_and_8_hours(client, ship_id):
     so 0.5 m/s^2 at 2 h and 0.25 m/s^2 at 8 h at the points' mean encounter frequency (here
     0.1-0.315 Hz), exact; the curve for the plot starts at 0.1 Hz with that value and rises as
     f^1.67 above 0.315 Hz. 8 h uses McCauley's exposure model (and says so)."""
-    res = run_job(client, msi_params(ship_id))["result"]
+    res = run_msi(client, msi_params(ship_id))["result"]
     for pt in res["points"]:
         assert 0.1 <= pt["mean_encounter_frequency_hz"] < 0.315
         assert pt["iso2631_boundary_mps2"] == pytest.approx(0.5, rel=1e-12)
@@ -109,7 +97,7 @@ def test_iso2631_boundary_at_2_and_8_hours(client, ship_id):
     curve = res["iso2631_boundary"]
     assert curve["frequency_hz"][0] == pytest.approx(0.1) and curve["acceleration_mps2"][0] == pytest.approx(0.5)
     assert curve["acceleration_mps2"][-1] == pytest.approx(0.5 * 6.8837 * 0.63**1.67, rel=1e-9)
-    long = run_job(client, msi_params(ship_id, exposure_h=8.0))["result"]
+    long = run_msi(client, msi_params(ship_id, exposure_h=8.0))["result"]
     assert long["points"][1]["iso2631_boundary_mps2"] == pytest.approx(0.25, rel=1e-12)
     assert long["points"][1]["msi_model"] == "mccauley"
     assert any("exceeds the 2 h" in w for w in long["points"][1]["warnings"])
@@ -120,7 +108,7 @@ def test_regular_wave_msi_curve(client, ship_id):
     height). Acceleration amplitude = omega_e^2 |s3| zeta_a and MSI = O'Hanlon & McCauley at
     (2/pi) of it (a sinusoid's mean absolute value), rel 1e-9; doubling zeta_a doubles the
     acceleration and raises the curve where it is not zero."""
-    res = run_job(client, msi_params(ship_id))["result"]
+    res = run_msi(client, msi_params(ship_id))["result"]
     assert res["regular_wave_amplitude_m"] == 0.05
     we = np.abs(res["omega_e_radps"])
     bow = res["points"][1]
@@ -128,7 +116,7 @@ def test_regular_wave_msi_curve(client, ship_id):
     np.testing.assert_allclose(acc, we**2 * np.array(bow["vertical_rao"]) * 0.05, rtol=1e-9)
     np.testing.assert_allclose(bow["regular_msi_percent"], msi_ohanlon_mccauley(2 / np.pi * acc, we),
                                rtol=1e-9, atol=1e-300)
-    big = run_job(client, msi_params(ship_id, regular_wave_amplitude_m=0.1))["result"]["points"][1]
+    big = run_msi(client, msi_params(ship_id, regular_wave_amplitude_m=0.1))["result"]["points"][1]
     np.testing.assert_allclose(big["regular_acceleration_amplitude_mps2"], 2 * acc, rtol=1e-9)
     m0, m1 = np.array(bow["regular_msi_percent"]), np.array(big["regular_msi_percent"])
     assert np.all(m1[m0 > 1e-9] > m0[m0 > 1e-9]) and m0.max() > 0
@@ -140,9 +128,8 @@ def test_deck_grid_heat_map_and_csv(client, ship_id):
     CSV: one row per point. Identical params reuse the stored result."""
     grid = {"x_min": 5.0, "x_max": 55.0, "nx": 6, "y_min": -2.0, "y_max": 2.0, "ny": 3, "z_m": 5.0}
     params = msi_params(ship_id, grid=grid)
-    first = submit(client, params)
-    job = wait_for_job(client, first["job_id"], timeout_s=60)
-    assert job["status"] == "succeeded", job["error"]
+    first = submit_job(client, "msi", params)
+    job = wait_succeeded(client, first["job_id"], timeout_s=60)
     res = job["result"]
     g = res["grid"]
     assert g["x"] == pytest.approx([5, 15, 25, 35, 45, 55]) and g["y"] == pytest.approx([-2, 0, 2])
@@ -153,7 +140,7 @@ def test_deck_grid_heat_map_and_csv(client, ship_id):
     rows = list(csv.reader(io.StringIO(client.get(f"/api/v1/jobs/{job['job_id']}/result.csv").text)))
     assert rows[0][:4] == ["label", "x_m", "y_m", "z_m"] and "msi_percent" in rows[0] and len(rows) == 3
     assert rows[2][0] == "bow"
-    again = submit(client, params)
+    again = submit_job(client, "msi", params)
     assert again["reused"] is True and again["job_id"] == first["job_id"]
 
 
@@ -162,7 +149,7 @@ def test_off_centre_point_in_oblique_seas_says_what_roll_did(client, ship_id):
     x pitch, so the side point moves differently from the centre-plane one; a centre-plane point
     never needs roll."""
     pts = [{"x_m": 30.0, "y_m": 2.5, "z_m": 5.0}, {"x_m": 30.0, "y_m": 0.0, "z_m": 5.0}]
-    res = run_job(client, msi_params(ship_id, heading_deg=135.0, points=pts))["result"]
+    res = run_msi(client, msi_params(ship_id, heading_deg=135.0, points=pts))["result"]
     side, centre = res["points"]
     a_side, a_centre = side["rms_vertical_acceleration_mps2"], centre["rms_vertical_acceleration_mps2"]
     assert a_side != pytest.approx(a_centre, rel=1e-6)
@@ -209,9 +196,4 @@ def test_bad_msi_params_are_4xx_naming_the_field(client, ship_id, mutate, field)
     params = msi_params(ship_id)
     mutate(params)
     params["loading"] = {k: v for k, v in params.get("loading", {}).items() if v is not None}
-    before = client.get("/api/v1/jobs").json()
-    r = client.post("/api/v1/jobs", json={"kind": "msi", "params": params})
-    assert 400 <= r.status_code < 500, r.text
-    assert r.headers["content-type"].startswith("application/problem+json")
-    assert field in r.json()["detail"], r.json()["detail"]
-    assert client.get("/api/v1/jobs").json() == before
+    assert_params_refused(client, "msi", params, field)

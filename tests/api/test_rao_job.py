@@ -6,12 +6,12 @@ import io
 
 import numpy as np
 import pytest
-from hullab.db.hulls import add_hull
 from hullab.jobs.kinds import rao as rao_kind
 from hullab.physics.seakeeping import roll as roll_module
 from hullab.physics.hull.generators import wigley1
 
-from tests.conftest import wait_for_job
+from tests.api.helpers import assert_params_refused, mutated, run_job, submit_job, wait_succeeded
+from tests.conftest import store_hull
 from tests.optional import requires_bem
 
 G = 9.80665
@@ -26,10 +26,7 @@ def omegas_for(lam_over_l):
 
 @pytest.fixture
 def wigley_id(database) -> int:
-    with database.session() as session:
-        record = add_hull(session, wigley1(n_stations=21, points=11), source="test:wigley1")
-        session.commit()
-        return record.id
+    return store_hull(database, wigley1(n_stations=21, points=11), "test:wigley1")
 
 
 def rao_params(hull_id, **extra):
@@ -39,16 +36,8 @@ def rao_params(hull_id, **extra):
     return params
 
 
-def submit(client, params):
-    r = client.post("/api/v1/jobs", json={"kind": "rao", "params": params})
-    assert r.status_code == 202, r.text
-    return r.json()
-
-
-def run_job(client, params) -> dict:
-    job = wait_for_job(client, submit(client, params)["job_id"], timeout_s=60)
-    assert job["status"] == "succeeded", job["error"]
-    return job
+def run_rao(client, params) -> dict:
+    return run_job(client, "rao", params, timeout_s=60)
 
 
 def test_long_wave_limits_speeds_headings_and_contract_keys(client, wigley_id):
@@ -62,7 +51,7 @@ def test_long_wave_limits_speeds_headings_and_contract_keys(client, wigley_id):
     the wave slope with the quasi-static amplification 1/(1 - (omega/omega_phi)^2) within 5 %
     and head seas give no roll (< 1e-6)."""
     u = 0.2 * np.sqrt(G * L)
-    res = run_job(client, rao_params(wigley_id, speeds_mps=[0.0, u], headings_deg=[180.0, 90.0]))["result"]
+    res = run_rao(client, rao_params(wigley_id, speeds_mps=[0.0, u], headings_deg=[180.0, 90.0]))["result"]
     omega = np.array(res["omega_radps"])
     assert res["engine"] == "strip" and len(res["responses"]) == 4
     assert [(r["speed_mps"], r["heading_deg"]) for r in res["responses"]] == [
@@ -99,9 +88,8 @@ def test_csv_rows_omega_range_and_identical_request_reused(client, wigley_id):
     params = rao_params(wigley_id, omegas_radps=None, omega_range={"min": 1.0, "max": 8.0, "n": 5},
                         speeds_mps=[0.0, 1.0], headings_deg=[180.0, 135.0, 90.0])
     params.pop("omegas_radps")
-    first = submit(client, params)
-    job = wait_for_job(client, first["job_id"], timeout_s=60)
-    assert job["status"] == "succeeded", job["error"]
+    first = submit_job(client, "rao", params)
+    job = wait_succeeded(client, first["job_id"], timeout_s=60)
     res = job["result"]
     assert res["omega_radps"] == pytest.approx(np.linspace(1.0, 8.0, 5).tolist(), rel=1e-12)
     rows = list(csv.reader(io.StringIO(client.get(f"/api/v1/jobs/{job['job_id']}/result.csv").text)))
@@ -115,7 +103,7 @@ def test_csv_rows_omega_range_and_identical_request_reused(client, wigley_id):
     r = res["responses"][4]
     assert float(row[header.index("heave")]) == pytest.approx(r["heave"][2], rel=1e-12)
     assert float(row[header.index("pitch_phase_deg")]) == pytest.approx(r["pitch_phase_deg"][2], rel=1e-12)
-    again = submit(client, params)
+    again = submit_job(client, "rao", params)
     assert again["reused"] is True and again["job_id"] == first["job_id"]
 
 
@@ -138,7 +126,7 @@ def test_roll_module_is_used_when_present(client, wigley_id, monkeypatch):
     monkeypatch.setattr(roll_module, "roll_rao", fake_roll_rao)
     params = rao_params(wigley_id, headings_deg=[90.0], wave_amplitude_m=0.02,
                         bilge_keels={"length_m": 0.9, "height_m": 0.01})
-    r = run_job(client, params)["result"]["responses"][0]
+    r = run_rao(client, params)["result"]["responses"][0]
     assert r["roll"] == pytest.approx([0.5] * 4) and r["roll_phase_deg"] == pytest.approx([90.0] * 4)
     assert "stand-in roll" in r["warnings"]
     assert seen["kxx"] == 0.105 and seen["amp"] == 0.02 and seen["heading"] == 90.0
@@ -155,8 +143,8 @@ def test_bem_engine_close_to_strip_at_zero_speed(client, wigley_id):
     135): each response carries its own heading's values (Capytaine sorts directions)."""
     w = sorted(omegas_for([20.0, 2.0, 1.0, 0.75]))
     base = rao_params(wigley_id, omegas_radps=w, headings_deg=[180.0, 135.0])
-    strip = run_job(client, base)["result"]["responses"]
-    bem = run_job(client, {**base, "engine": "bem"}, )["result"]
+    strip = run_rao(client, base)["result"]["responses"]
+    bem = run_rao(client, {**base, "engine": "bem"}, )["result"]
     assert bem["engine"] == "bem"
     for s, b in zip(strip, bem["responses"]):
         assert s["heading_deg"] == b["heading_deg"]
@@ -173,7 +161,7 @@ def test_unstable_roll_leaves_heave_and_pitch(client, wigley_id):
     says why (the roll model refuses a negative GM)."""
     params = rao_params(wigley_id, headings_deg=[90.0])
     params["loading"]["KG_m"] = 0.17
-    r = run_job(client, params)["result"]["responses"][0]
+    r = run_rao(client, params)["result"]["responses"][0]
     assert r["roll"] is None and len(r["heave"]) == 4
     assert any(w.startswith("roll RAO not") for w in r["warnings"])
 
@@ -224,14 +212,7 @@ def test_bem_without_capytaine_is_refused(client, wigley_id, monkeypatch):
 )
 def test_bad_rao_params_are_4xx_naming_the_field(client, wigley_id, mutate, field):
     """Bad params: a 4xx problem+json whose detail names the field; no job row is stored."""
-    params = rao_params(wigley_id)
-    mutate(params)
-    before = client.get("/api/v1/jobs").json()
-    r = client.post("/api/v1/jobs", json={"kind": "rao", "params": params})
-    assert 400 <= r.status_code < 500, r.text
-    assert r.headers["content-type"].startswith("application/problem+json")
-    assert field in r.json()["detail"], r.json()["detail"]
-    assert client.get("/api/v1/jobs").json() == before
+    assert_params_refused(client, "rao", mutated(rao_params(wigley_id), mutate), field)
 
 
 def test_nan_omega_is_refused(client, wigley_id):

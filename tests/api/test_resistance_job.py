@@ -8,7 +8,8 @@ import pytest
 from hullab.db.hulls import add_hull
 from hullab.physics.hull.library import V_HULLS, v_hull
 
-from tests.conftest import wait_for_job
+from tests.api import helpers
+from tests.api.helpers import assert_params_refused
 
 G = 9.80665
 LB_TO_N = 4.4482216152605
@@ -31,15 +32,11 @@ def savitsky_params(**extra):
 
 
 def submit(client, params):
-    r = client.post("/api/v1/jobs", json={"kind": "resistance", "params": params})
-    assert r.status_code == 202, r.text
-    return r.json()
+    return helpers.submit_job(client, "resistance", params)
 
 
 def run_job(client, params) -> dict:
-    job = wait_for_job(client, submit(client, params)["job_id"])
-    assert job["status"] == "succeeded", job["error"]
-    return job
+    return helpers.run_job(client, "resistance", params)
 
 
 @pytest.fixture
@@ -90,8 +87,7 @@ def test_csv_has_one_row_per_speed_and_identical_request_is_reused(client):
     reuse the stored result (same job id, reused = true)."""
     params = savitsky_params()
     first = submit(client, params)
-    job = wait_for_job(client, first["job_id"])
-    assert job["status"] == "succeeded", job["error"]
+    job = helpers.wait_succeeded(client, first["job_id"])
     rows = list(csv.reader(io.StringIO(client.get(f"/api/v1/jobs/{job['job_id']}/result.csv").text)))
     header = rows[0]
     assert header[0] == "speed_mps" and "resistance_N" in header and "regime" in header
@@ -255,15 +251,10 @@ def test_bad_resistance_params_are_4xx_naming_the_field(client, v_hull_ids, muta
     params = savitsky_params()
     mutate(params, v_hull_ids)
     params = {k: v for k, v in params.items() if v is not None}
-    before = client.get("/api/v1/jobs").json()
     if field is None:  # the hull-based base of the cases below is itself accepted
-        assert client.post("/api/v1/jobs", json={"kind": "resistance", "params": params}).status_code == 202
+        submit(client, params)
         return
-    r = client.post("/api/v1/jobs", json={"kind": "resistance", "params": params})
-    assert 400 <= r.status_code < 500, r.text
-    assert r.headers["content-type"].startswith("application/problem+json")
-    assert field in r.json()["detail"], r.json()["detail"]
-    assert client.get("/api/v1/jobs").json() == before
+    assert_params_refused(client, "resistance", params, field)
 
 
 def test_nan_speed_is_refused(client):
@@ -293,8 +284,7 @@ def test_water_follows_the_loading(client, v_hull_ids):
     loading's is a 422 naming params.loading.water."""
     loading = {**model_loading(), "water": "fresh"}
     params = {"speeds_mps": [2.0], "hull_id": v_hull_ids["I"], "loading": loading}
-    job = wait_for_job(client, client.post("/api/v1/jobs", json={"kind": "resistance", "params": params}).json()["job_id"])
-    assert job["status"] == "succeeded", job["error"]
+    job = run_job(client, params)
     assert job["result"]["options"]["water"] == "fresh"
     r = client.post("/api/v1/jobs", json={"kind": "resistance", "params": {**params, "water": "sea"}})
     assert r.status_code == 422 and "params.loading.water" in r.json()["detail"]

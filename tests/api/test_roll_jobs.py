@@ -10,18 +10,14 @@ import math
 import numpy as np
 import pytest
 
-from tests.conftest import wait_for_job
+from tests.api.helpers import run_job
 
 GM_BOX = 0.25 + 2.0**2 / (12 * 0.5) - 0.5
 LOADING = {"draft_m": 0.5, "KG_m": 0.5, "kxx_m": 0.7}
 
 
-def _run(client, kind, params, timeout_s=60.0):
-    r = client.post("/api/v1/jobs", json={"kind": kind, "params": params})
-    assert r.status_code == 202, r.text
-    job = wait_for_job(client, r.json()["job_id"], timeout_s=timeout_s)
-    assert job["status"] == "succeeded", job["error"]
-    return job
+def _run(client, kind, params):
+    return run_job(client, kind, params, timeout_s=60.0)
 
 
 def test_roll_simulation_contract_regular_head_wave(client, stored_hull_id):

@@ -11,22 +11,18 @@ import math
 import numpy as np
 import pytest
 
-from tests.conftest import wait_for_job
+from tests.api.helpers import run_job
 
 LOADING = {"draft_m": 0.5, "KG_m": 0.5, "kxx_m": 0.7}
 G = 9.80665
 
 
-def _job(client, kind, params, timeout_s=120.0):
-    r = client.post("/api/v1/jobs", json={"kind": kind, "params": params})
-    assert r.status_code == 202, r.text
-    job = wait_for_job(client, r.json()["job_id"], timeout_s=timeout_s)
-    assert job["status"] == "succeeded", job["error"]
-    return job
+def _job(client, kind, params):
+    return run_job(client, kind, params, timeout_s=120.0)
 
 
-def _run(client, kind, params, timeout_s=120.0):
-    return _job(client, kind, params, timeout_s)["result"]
+def _run(client, kind, params):
+    return _job(client, kind, params)["result"]
 
 
 def test_ince_strutt_first_tongue_undamped(client):

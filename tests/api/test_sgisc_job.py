@@ -8,17 +8,13 @@ level 2's first check C1 > R_PR1 = 0.06 (hullab.physics.stability.sgisc_parametr
 
 import pytest
 
-from hullab.db.hulls import add_hull
 from hullab.physics.hull.library import containership
-from tests.conftest import wait_for_job
+from tests.api.helpers import run_job
+from tests.conftest import store_hull
 
 
-def _run(client, params, timeout_s=120.0):
-    r = client.post("/api/v1/jobs", json={"kind": "sgisc_parametric_roll", "params": params})
-    assert r.status_code == 202, r.text
-    job = wait_for_job(client, r.json()["job_id"], timeout_s=timeout_s)
-    assert job["status"] == "succeeded", job["error"]
-    return job["result"]
+def _run(client, params):
+    return run_job(client, "sgisc_parametric_roll", params, timeout_s=120.0)["result"]
 
 
 def test_box_is_not_vulnerable_at_level_1(client, stored_hull_id):
@@ -34,9 +30,7 @@ def test_box_is_not_vulnerable_at_level_1(client, stored_hull_id):
 def test_containership_fails_c1(client, database):
     """Seed 001 containership, design draft, 12 m/s, the published roll period 19.05 s: level 1
     vulnerable, C1 > 0.06 (fails), C2 skipped and reported as not evaluated."""
-    with database.session() as session:
-        hull_id = add_hull(session, containership(), source="test:library").id
-        session.commit()
+    hull_id = store_hull(database, containership(), "test:library")
     res = _run(client, {"hull_id": hull_id, "speed_mps": 12.0, "roll_period_s": 19.05, "c2": "skip",
                         "loading": {"draft_m": 10.3, "KG_m": 13.678, "LCG_m": 130.287, "kxx_m": 11.4}})
     rows = {r["id"]: r for r in res["rows"]}

@@ -13,11 +13,10 @@ import json
 
 import pytest
 
-from hullab.db.hulls import add_hull
 from hullab.physics.hull.library import box_barge
 from hullab.workbench.catalog import EFFECTS, effects_for
 from hullab.workbench.synth import synthesize, to_csv
-from tests.conftest import wait_for_job
+from tests.conftest import store_hull, wait_for_job
 
 BARGE = {"loading": {"draft_m": 1.5, "KG_m": 2.0, "kxx_m": 2.1}}
 HIDDEN = {"roll.quadratic_damping": {"b2": 0.3}}
@@ -26,10 +25,7 @@ PROBLEM = "application/problem+json"
 
 @pytest.fixture
 def barge_id(database) -> int:
-    with database.session() as session:
-        record = add_hull(session, box_barge(), source="test:library")
-        session.commit()
-        return record.id
+    return store_hull(database, box_barge(), "test:library")
 
 
 @pytest.fixture(scope="module")
@@ -312,10 +308,7 @@ def test_fanned_out_diagnosis_equals_the_in_process_one(barge_csv):
 def _craft_id(database) -> int:
     from tests.physics.test_validation_resistance import FULL
 
-    with database.session() as session:
-        record = add_hull(session, FULL, source="test:generator")
-        session.commit()
-        return record.id
+    return store_hull(database, FULL, "test:generator")
 
 
 def _resistance_records() -> list[dict]:

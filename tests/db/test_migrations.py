@@ -28,15 +28,27 @@ def _schema(engine) -> dict:
     }
 
 
+def _assert_schema_is_the_models(engine, tmp_path) -> None:
+    """The migrated schema is the models': the tables, columns, keys and indexes equal those of
+    ``create_all`` on a fresh SQLite file, and alembic's autogenerate finds no difference."""
+    created = create_engine(f"sqlite:///{tmp_path / 'created.sqlite'}")
+    Base.metadata.create_all(created)
+    assert _schema(engine) == _schema(created)
+    with engine.connect() as connection:
+        assert compare_metadata(MigrationContext.configure(connection), Base.metadata) == []
+
+
+def _execute(database: Database, *statements: str) -> None:
+    """Run raw SQL in one transaction (rows as an older installation stored them)."""
+    with database.engine.begin() as connection:
+        for statement in statements:
+            connection.execute(text(statement))
+
+
 def test_upgrade_head_on_empty_sqlite_matches_create_all(tmp_path):
     migrated = Database(f"sqlite:///{tmp_path / 'migrated.sqlite'}")
     migrated.init_schema()
-    created = create_engine(f"sqlite:///{tmp_path / 'created.sqlite'}")
-    Base.metadata.create_all(created)
-
-    assert _schema(migrated.engine) == _schema(created)
-    with migrated.engine.connect() as connection:
-        assert compare_metadata(MigrationContext.configure(connection), Base.metadata) == []
+    _assert_schema_is_the_models(migrated.engine, tmp_path)
 
 
 def test_upgrade_is_idempotent(tmp_path):
@@ -69,10 +81,9 @@ def test_0002_upgrades_a_0001_database_with_jobs(tmp_path):
     database = Database(f"sqlite:///{tmp_path / 'old.sqlite'}")
     _alembic(database, command.upgrade, "0001_initial")
     assert _revision(database) == "0001_initial"
-    with database.engine.begin() as connection:
-        connection.execute(text(
-            "INSERT INTO jobs (id, kind, params, params_hash, status, progress, message, created_at)"
-            " VALUES ('old-job', 'gz', '{\"a\": 1}', 'h', 'succeeded', 1.0, 'done', '2026-01-01 00:00:00')"))
+    _execute(database,
+             "INSERT INTO jobs (id, kind, params, params_hash, status, progress, message, created_at)"
+             " VALUES ('old-job', 'gz', '{\"a\": 1}', 'h', 'succeeded', 1.0, 'done', '2026-01-01 00:00:00')")
 
     database.init_schema()
 
@@ -82,11 +93,7 @@ def test_0002_upgrades_a_0001_database_with_jobs(tmp_path):
         assert (job.parts_total, job.parts_done, job.params, job.status) == (None, 0, {"a": 1}, "succeeded")
         session.add(JobPart(job_id="old-job", index=0, payload={"x": 1}, status="queued"))
         session.commit()
-    with database.engine.connect() as connection:
-        assert compare_metadata(MigrationContext.configure(connection), Base.metadata) == []
-    created = create_engine(f"sqlite:///{tmp_path / 'created.sqlite'}")
-    Base.metadata.create_all(created)
-    assert _schema(database.engine) == _schema(created)
+    _assert_schema_is_the_models(database.engine, tmp_path)
 
 
 def test_0002_downgrades_to_0001(tmp_path):
@@ -116,13 +123,11 @@ def test_0004_keeps_the_studies_of_a_0003_database(tmp_path):
 
     database = Database(f"sqlite:///{tmp_path / 'old.sqlite'}")
     _alembic(database, command.upgrade, "0003_studies")
-    with database.engine.begin() as connection:
-        connection.execute(text(
-            "INSERT INTO hulls (id, name, source, geometry, content_hash, created_at) VALUES "
-            "(1, 'h', 'test', '{}', 'x', '2026-01-01 00:00:00')"))
-        connection.execute(text(
-            "INSERT INTO studies (id, name, hull_id, kind, conditions, measurement, created_at) VALUES "
-            "(1, 's', 1, 'gz', '{\"a\": 1}', '{\"heel_deg\": [1.0]}', '2026-01-01 00:00:00')"))
+    _execute(database,
+             "INSERT INTO hulls (id, name, source, geometry, content_hash, created_at) VALUES "
+             "(1, 'h', 'test', '{}', 'x', '2026-01-01 00:00:00')",
+             "INSERT INTO studies (id, name, hull_id, kind, conditions, measurement, created_at) VALUES "
+             "(1, 's', 1, 'gz', '{\"a\": 1}', '{\"heel_deg\": [1.0]}', '2026-01-01 00:00:00')")
 
     database.init_schema()
 
@@ -133,5 +138,4 @@ def test_0004_keeps_the_studies_of_a_0003_database(tmp_path):
         session.add(Study(name="two", hull_id=1, kind="gz", conditions={}, measurement={},
                           records=[{"label": "a", "conditions": {}, "measurement": {}}]))
         session.commit()
-    with database.engine.connect() as connection:
-        assert compare_metadata(MigrationContext.configure(connection), Base.metadata) == []
+    _assert_schema_is_the_models(database.engine, tmp_path)

@@ -126,14 +126,19 @@ def test_v_planing_flat_keel_and_flare():
     np.testing.assert_allclose(s.z, [0, 0, zc, 0.15])
 
 
+def assert_refused(call, location, words=()):
+    """``call()`` raises HullError at ``location`` whose reason contains each of ``words``."""
+    with pytest.raises(HullError) as e:
+        call()
+    assert e.value.location == location
+    for w in words:
+        assert w in e.value.reason, (w, e.value.reason)
+
+
 def test_v_planing_cross_field_errors():
     """Reference: cross-checks chine below deck, draft below depth."""
-    with pytest.raises(HullError) as e:
-        v_planing(1.0, 0.2, 60.0, 0.1)
-    assert e.value.location == "parameters.deadrise_deg" and "chine height" in e.value.reason
-    with pytest.raises(HullError) as e:
-        v_planing(1.0, 0.2, 20.0, 0.1, draft_m=0.2)
-    assert e.value.location == "parameters.draft_m"
+    assert_refused(lambda: v_planing(1.0, 0.2, 60.0, 0.1), "parameters.deadrise_deg", ["chine height"])
+    assert_refused(lambda: v_planing(1.0, 0.2, 20.0, 0.1, draft_m=0.2), "parameters.draft_m")
 
 
 # ------------------------------------------------------------------------------ round bilge
@@ -167,9 +172,7 @@ def test_round_bilge_cross_field_errors():
              (dict(Cb=0.9, Cm=0.8), "parameters.Cb"),
              (dict(Cb=0.6, Cm=0.95, Cwp=0.6), "parameters.Cwp")]
     for kw, loc in cases:
-        with pytest.raises(HullError) as e:
-            round_bilge(**kw)
-        assert e.value.location == loc
+        assert_refused(lambda kw=kw: round_bilge(**kw), loc)
 
 
 # ------------------------------------------------------------------------------ registry
@@ -202,11 +205,7 @@ def test_registry_keys_defaults_and_json():
 ])
 def test_generate_rejects_bad_parameters(kind, params, location, words):
     """Reference: generate() error contract (location 'generator' / 'parameters.<p>', unit and bounds)."""
-    with pytest.raises(HullError) as e:
-        generate(kind, params, "x")
-    assert e.value.location == location
-    for w in words:
-        assert w in e.value.reason
+    assert_refused(lambda: generate(kind, params, "x"), location, words)
 
 
 def test_generate_accepts_numeric_strings_and_none_for_optional():
@@ -421,11 +420,7 @@ def test_generator_spec_lists_new_parameters():
 ])
 def test_generate_rejects_bad_new_parameters(kind, params, location, words):
     """Reference: generate() error contract for the new parameters: HullError at 'parameters.<name>'."""
-    with pytest.raises(HullError) as e:
-        generate(kind, params, "x")
-    assert e.value.location == location
-    for w in words:
-        assert w in e.value.reason
+    assert_refused(lambda: generate(kind, params, "x"), location, words)
 
 
 def test_direct_calls_reject_bad_new_parameters():
@@ -434,6 +429,4 @@ def test_direct_calls_reject_bad_new_parameters():
                       (lambda: round_bilge(flare_deg=61.0), "parameters.flare_deg"),
                       (lambda: v_planing(chine_height_m=-0.01), "parameters.chine_height_m"),
                       (lambda: v_planing(transom_beam_m=float("nan")), "parameters.transom_beam_m")):
-        with pytest.raises(HullError) as e:
-            call()
-        assert e.value.location == loc
+        assert_refused(call, loc)

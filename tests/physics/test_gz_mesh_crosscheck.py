@@ -19,26 +19,24 @@ from .analytic_hulls import wigley_hull
 
 
 def loft_mesh(hull):
-    """Closed triangle mesh through the full (mirrored) station polygons, capped at both ends."""
-    rings = []
-    for s in hull.sections:
-        y, z = s.closed_polygon()
-        rings.append(np.column_stack([np.full(y.size, s.x), y, z]))
-    m = rings[0].shape[0]
-    verts = np.concatenate(rings)
-    faces = []
-    for k in range(len(rings) - 1):
-        a, b = k * m, (k + 1) * m
-        for j in range(m):
-            j2 = (j + 1) % m
-            faces += [[a + j, b + j, b + j2], [a + j, b + j2, a + j2]]
-    for ring, flip in ((0, True), (len(rings) - 1, False)):
-        centre = len(verts)
-        verts = np.vstack([verts, verts[ring * m:(ring + 1) * m].mean(axis=0)])
-        for j in range(m):
-            f = [centre, ring * m + (j + 1) % m, ring * m + j]
-            faces.append(f[::-1] if flip else f)
-    return verts, np.array(faces)[:, ::-1]  # outward normals: positive volumes
+    """Closed triangle mesh through the full (mirrored) station polygons, capped at both ends.
+
+    Written with index arrays (no resampling, no loop over stations): every station polygon is
+    used as given, so all of them must have the same number of points."""
+    rings = np.stack([np.column_stack([np.full(len(y), s.x), y, z])
+                      for s in hull.sections for y, z in [s.closed_polygon()]])
+    n_rings, m, _ = rings.shape
+    ring = np.arange(n_rings * m).reshape(n_rings, m)  # vertex index of point j of station k
+    aft, fwd = ring[:-1], ring[1:]
+    aft_next, fwd_next = np.roll(aft, -1, axis=1), np.roll(fwd, -1, axis=1)
+    sides = np.concatenate([np.stack([fwd_next, fwd, aft], axis=-1).reshape(-1, 3),
+                            np.stack([aft_next, fwd_next, aft], axis=-1).reshape(-1, 3)])
+    first, last = ring[0], ring[-1]
+    c_first, c_last = n_rings * m, n_rings * m + 1  # the two cap centres, appended below
+    caps = np.concatenate([np.column_stack([np.full(m, c_first), np.roll(first, -1), first]),
+                           np.column_stack([last, np.roll(last, -1), np.full(m, c_last)])])
+    verts = np.vstack([rings.reshape(-1, 3), rings[0].mean(axis=0), rings[-1].mean(axis=0)])
+    return verts, np.concatenate([sides, caps])  # outward normals: positive volumes
 
 
 def immersed(verts, faces, level):

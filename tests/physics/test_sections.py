@@ -40,30 +40,30 @@ def _omegas(kr, R=1.0):
 # ------------------------------------------------------------------------------ Lewis forms
 
 
+def _assert_lewis_a3_closed_form(lf, sigma: float, published: float) -> float:
+    """H0 = 1: a1 = 0 (1e-14) and a3 is the root of (4 sigma + 3 pi) a3^2 + 8 sigma a3 + 4 sigma
+    - pi = 0 (1e-12), which is the published value to 1e-5; returns that root."""
+    a, b, c = 4 * sigma + 3 * math.pi, 8 * sigma, 4 * sigma - math.pi
+    a3 = (-b + math.sqrt(b * b - 4 * a * c)) / (2 * a)
+    assert lf.a1 == pytest.approx(0.0, abs=1e-14)
+    assert lf.a3 == pytest.approx(a3, abs=1e-12)
+    assert lf.a3 == pytest.approx(published, abs=1e-5)
+    return a3
+
+
 def test_lewis_rectangle_closed_form():
     """Rectangle B = 2T (H0 = 1, sigma = 1): a1 = 0 and a3 solves the quadratic
     (4 sigma + 3 pi) a3^2 + 8 sigma a3 + 4 sigma - pi = 0 obtained from the mapping's area
     (pi/2) M^2 (1 - a1^2 - 3 a3^2) (Lewis 1929); a3 = -0.14036. Tolerance 1e-12."""
     lf = lewis_form(2.0, 1.0, 2.0)
-    s = 1.0
-    a3 = (-8 * s + math.sqrt(64 * s * s - 4 * (4 * s + 3 * math.pi) * (4 * s - math.pi))) / (
-        2 * (4 * s + 3 * math.pi))
-    assert lf.a1 == pytest.approx(0.0, abs=1e-14)
-    assert lf.a3 == pytest.approx(a3, abs=1e-12)
-    assert lf.a3 == pytest.approx(-0.14036, abs=1e-5)
+    a3 = _assert_lewis_a3_closed_form(lf, sigma=1.0, published=-0.14036)
     assert lf.scale_m == pytest.approx(1.0 / (1 + a3), rel=1e-12)
     assert not lf.clamped
 
 
 def test_lewis_triangle_closed_form():
     """Triangle B = 2T (H0 = 1, sigma = 1/2): same quadratic, a3 = +0.18628. Tol 1e-12."""
-    lf = lewis_form(2.0, 1.0, 1.0)
-    s = 0.5
-    a3 = (-8 * s + math.sqrt(64 * s * s - 4 * (4 * s + 3 * math.pi) * (4 * s - math.pi))) / (
-        2 * (4 * s + 3 * math.pi))
-    assert lf.a1 == pytest.approx(0.0, abs=1e-14)
-    assert lf.a3 == pytest.approx(a3, abs=1e-12)
-    assert lf.a3 == pytest.approx(0.18628, abs=1e-5)
+    _assert_lewis_a3_closed_form(lewis_form(2.0, 1.0, 1.0), sigma=0.5, published=0.18628)
 
 
 @pytest.mark.parametrize("b,t,a", [(10.0, 4.0, 34.0), (6.0, 6.0, 25.0), (20.0, 3.0, 50.0),

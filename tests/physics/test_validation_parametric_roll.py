@@ -58,20 +58,24 @@ def _tuned_speed(hull, loading: dict, heading_deg: float, ratio: float = 2.0, a4
     return abs(ratio * w_phi - math.sqrt(G * k)) / (k * abs(math.cos(math.radians(heading_deg))))
 
 
+def _tuned_condition(hull, loading: dict, heading_deg: float, wave_height_m: float, duration_s: float,
+                     wave_duration_s: float, sample_dt_s: float, over: dict) -> dict:
+    """Conditions at the speed tuned to w_e = 2 w_phi on the lambda = 275 m wave, roll 1 deg at
+    the start, 3 % linear damping; ``over`` replaces any entry."""
+    return {"loading": loading, "speed_mps": _tuned_speed(hull, loading, heading_deg), "heading_deg": heading_deg,
+            "wave_height_m": wave_height_m, "wave_length_m": LAMBDA, "initial_roll_deg": 1.0,
+            "linear_damping_ratio": 0.03, "duration_s": duration_s, "wave_duration_s": wave_duration_s,
+            "sample_dt_s": sample_dt_s} | over
+
+
 def _design(hull, **over) -> dict:
-    cond = {"loading": DESIGN_LOADING, "speed_mps": _tuned_speed(hull, DESIGN_LOADING, 180.0), "heading_deg": 180.0,
-            "wave_height_m": 3.0, "wave_length_m": LAMBDA, "initial_roll_deg": 1.0, "linear_damping_ratio": 0.03,
-            "duration_s": 800.0, "wave_duration_s": 300.0, "sample_dt_s": 0.5}
-    cond.update(over)
-    return cond
+    return _tuned_condition(hull, DESIGN_LOADING, heading_deg=180.0, wave_height_m=3.0, duration_s=800.0,
+                            wave_duration_s=300.0, sample_dt_s=0.5, over=over)
 
 
 def _scantling(hull, **over) -> dict:
-    cond = {"loading": SCANTLING_LOADING, "speed_mps": _tuned_speed(hull, SCANTLING_LOADING, 0.0), "heading_deg": 0.0,
-            "wave_height_m": 1.0, "wave_length_m": LAMBDA, "initial_roll_deg": 1.0, "linear_damping_ratio": 0.03,
-            "duration_s": 1500.0, "wave_duration_s": 600.0, "sample_dt_s": 1.0}
-    cond.update(over)
-    return cond
+    return _tuned_condition(hull, SCANTLING_LOADING, heading_deg=0.0, wave_height_m=1.0, duration_s=1500.0,
+                            wave_duration_s=600.0, sample_dt_s=1.0, over=over)
 
 
 def _diagnose(hull, conditions, measurement, effects=()):
