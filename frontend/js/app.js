@@ -20,30 +20,23 @@ import * as roll from "./views/roll/index.js";
 import * as studies from "./views/studies/index.js";
 import * as study from "./views/study/index.js";
 
+/** #/hulls/{id}/{view.NAME}[/{job_id}]: an analysis of a hull, with the job to show if the URL names one. */
+function analysisRoute(view) {
+  return {
+    re: new RegExp(`^#\\/hulls\\/([^/]+)\\/${view.NAME}(?:\\/([^/]+))?\\/?$`),
+    view,
+    params: (m) => ({ id: decodeURIComponent(m[1]), jobId: m[2] ? decodeURIComponent(m[2]) : null }),
+  };
+}
+
 const ROUTES = [
   { re: /^#?\/?$/, view: hulls, params: () => ({}) },
   { re: /^#\/hulls\/?$/, view: hulls, params: () => ({}) },
   { re: /^#\/hulls\/([^/]+)\/?$/, view: hullDetail, params: (m) => ({ id: decodeURIComponent(m[1]) }) },
-  {
-    re: /^#\/hulls\/([^/]+)\/gz(?:\/([^/]+))?\/?$/,
-    view: gz,
-    params: (m) => ({ id: decodeURIComponent(m[1]), jobId: m[2] ? decodeURIComponent(m[2]) : null }),
-  },
-  {
-    re: /^#\/hulls\/([^/]+)\/resistance(?:\/([^/]+))?\/?$/,
-    view: resistance,
-    params: (m) => ({ id: decodeURIComponent(m[1]), jobId: m[2] ? decodeURIComponent(m[2]) : null }),
-  },
-  {
-    re: /^#\/hulls\/([^/]+)\/seakeeping(?:\/([^/]+))?\/?$/,
-    view: seakeeping,
-    params: (m) => ({ id: decodeURIComponent(m[1]), jobId: m[2] ? decodeURIComponent(m[2]) : null }),
-  },
-  {
-    re: /^#\/hulls\/([^/]+)\/roll(?:\/([^/]+))?\/?$/,
-    view: roll,
-    params: (m) => ({ id: decodeURIComponent(m[1]), jobId: m[2] ? decodeURIComponent(m[2]) : null }),
-  },
+  analysisRoute(gz),
+  analysisRoute(resistance),
+  analysisRoute(seakeeping),
+  analysisRoute(roll),
   {
     re: /^#\/studies\/?(?:\?(.*))?$/,
     view: studies,

@@ -1,7 +1,8 @@
 // A hull as the views use it: its stations, its header card with the analysis tabs, the unit its
 // displacement is entered in, and the loading conditions its metadata offers.
 
-import { h, fmt, DASH, particulars, sourceLabel, isNum } from "./ui.js";
+import { api } from "./api.js";
+import { h, fmt, DASH, particulars, sourceLabel, isNum, formCard } from "./ui.js";
 
 export function sectionsOf(hull) {
   const raw = hull.sections || hull.stations || [];
@@ -58,4 +59,23 @@ export function hullCrumbs(ctx, hull, title) {
     { text: hull.name || hull.id, href: `#/hulls/${encodeURIComponent(hull.id)}` },
     { text: title },
   ]);
+}
+
+/** The hull of an analysis page, its crumbs set; null when the page was left while it loaded. */
+export async function openHull(ctx, id, title) {
+  const hull = await api.getHull(id);
+  if (!ctx.isCurrent()) return null;
+  hullCrumbs(ctx, hull, title);
+  return hull;
+}
+
+/**
+ * The layout of a one-form analysis page: the hull's header card with ``tab`` active, then a grid
+ * (class ``grid``) of the form card and, beside it, ``out`` (progress boxes and results).
+ */
+export function analysisPage(hull, tab, { grid, title, sub, form, out }) {
+  return [
+    headerCard(hull, tab),
+    h("div", { class: `grid ${grid}` }, formCard(title, sub, form), h("div", { class: "stack" }, out)),
+  ];
 }

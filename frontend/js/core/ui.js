@@ -402,3 +402,69 @@ export const inp = (f) => f.querySelector("input,select");
 
 /** A value rounded to three significant digits (for defaults shown in a form). */
 export const r3 = (v) => Number(v.toPrecision(3));
+
+// ---------- cards and form pieces the views share ----------
+
+/**
+ * The error reporting of a form that checks its fields itself: ``bad(field, msg)`` shows ``msg`` at
+ * the field (its first data-field location) and returns null; ``num(field, label)`` reads a number
+ * as {v} (null when empty) or {err}. ``reveal()`` runs after each error, to bring it into view.
+ */
+export function fieldErrors(form, reveal) {
+  const bad = (f, msg) => {
+    showErrors(form, { field: f.dataset.field.split("|")[0], detail: msg });
+    reveal();
+    return null;
+  };
+  const num = (f, label) => {
+    const v = numVal(inp(f));
+    if (Number.isNaN(v)) return { err: bad(f, `${label}: not a number: '${inp(f).value}'`) };
+    return { v };
+  };
+  return { bad, num };
+}
+
+/** A form's busy(b) for the job runner: the submit button is disabled and says so while a job runs. */
+export function busyOf(btn, idle = btn.textContent) {
+  return (b) => {
+    btn.disabled = b;
+    btn.textContent = b ? "Computing…" : idle;
+  };
+}
+
+/** The card a form sits in: its title and what it computes above it. */
+export function formCard(title, sub, body, { cls = "", ...attrs } = {}) {
+  return h("section", { class: cls ? `card form-card ${cls}` : "card form-card", ...attrs },
+    h("div", { class: "card-head" }, h("div", {}, h("h3", {}, title), sub ? h("div", { class: "sub" }, sub) : null)),
+    body);
+}
+
+/** What a result area shows before there is a result. */
+export function placeholderCard(title, text, id = null) {
+  return h("section", { class: "card placeholder-card", id }, h("h3", {}, title), h("p", { class: "muted" }, text));
+}
+
+/** A card of warnings (<li> items): the first ``shown`` listed, the rest folded under "N more". */
+export function warningItemsCard(id, items, { label = "Warnings", sub = null, shown = 8 } = {}) {
+  return h("section", { class: "card warnings-card", id },
+    h("h3", {}, `${label} (${items.length})`),
+    sub ? h("div", { class: "sub" }, sub) : null,
+    h("ul", { class: "warnings" }, items.slice(0, shown)),
+    items.length > shown ? h("details", { class: "more" }, h("summary", {}, `${items.length - shown} more`), h("ul", { class: "warnings" }, items.slice(shown))) : null);
+}
+
+/**
+ * Add ``row`` (element ``el``) to the end of ``rows`` and of ``parent``; its ✕ button ``del`` takes
+ * it out again. ``reindex()`` runs after either, so the rows' error locations follow the list order.
+ */
+export function addRemovableRow(rows, row, { el, parent, del, reindex }) {
+  del.addEventListener("click", () => {
+    rows.splice(rows.indexOf(row), 1);
+    el.remove();
+    reindex();
+  });
+  rows.push(row);
+  parent.append(el);
+  reindex();
+  return row;
+}

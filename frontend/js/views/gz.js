@@ -6,11 +6,11 @@
 import { api } from "../core/api.js";
 import {
   h, fmt, DASH, field, selectField, clearErrors, showErrors, numVal, kvTable,
-  particulars, designDraft, metadataKG, inputValue, isNum, inp,
+  particulars, designDraft, metadataKG, inputValue, isNum, inp, busyOf, placeholderCard, warningItemsCard,
 } from "../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../core/plots.js";
 import { jobRunner, progressBox } from "../core/jobs.js";
-import { headerCard, sectionsOf, hullCrumbs } from "../core/hull.js";
+import { sectionsOf, openHull, analysisPage } from "../core/hull.js";
 import { loadingCard } from "../forms/loading.js";
 
 export const NAME = "gz";
@@ -24,9 +24,8 @@ const DERIVED_ORDER = [
 const EQ_ORDER = ["draft_m", "trim_deg", "displacement_kg", "KG_m", "LCG_m", "GM_m"];
 
 export async function render(root, params, ctx) {
-  const hull = await api.getHull(params.id);
-  if (!ctx.isCurrent()) return null;
-  hullCrumbs(ctx, hull, "Stability");
+  const hull = await openHull(ctx, params.id, "Stability");
+  if (!hull) return null;
   const p = particulars(hull);
   const secs = sectionsOf(hull);
   const xs = secs.map((s) => s.x);
@@ -36,19 +35,9 @@ export async function render(root, params, ctx) {
 
   const form = buildForm(hull, p, L, xMid);
   const results = h("div", { id: "gz-results", class: "stack" },
-    h("section", { class: "card placeholder-card" },
-      h("h3", {}, "No result yet"),
-      h("p", { class: "muted" }, "Set the loading condition and press “Compute GZ”. The job runs on the worker; its progress appears here.")));
+    placeholderCard("No result yet", "Set the loading condition and press “Compute GZ”. The job runs on the worker; its progress appears here."));
   const progress = progressBox();
-
-  root.append(
-    headerCard(hull, "gz"),
-    h("div", { class: "grid gz-grid" },
-      h("section", { class: "card form-card" },
-        h("div", { class: "card-head" }, h("div", {}, h("h3", {}, "Loading condition"),
-          h("div", { class: "sub" }, "Righting lever GZ from heel-by-heel equilibrium"))),
-        form.el),
-      h("div", { class: "stack" }, progress.el, results)));
+  root.append(...analysisPage(hull, "gz", { grid: "gz-grid", title: "Loading condition", sub: "Righting lever GZ from heel-by-heel equilibrium", form: form.el, out: [progress.el, results] }));
 
   const jobs = jobRunner({
     ctx, form, results, progress,
@@ -135,13 +124,13 @@ function buildForm(hull, p, L, xMid) {
   });
   syncBoxes();
 
+  const submitBusy = busyOf(submitBtn);
   const api_ = {
     el,
     onSubmit: null,
     busy(b) {
-      submitBtn.disabled = b;
+      submitBusy(b);
       compareBtn.disabled = b || !isNum(L);
-      submitBtn.textContent = b ? "Computing…" : "Compute GZ";
     },
     // Locations inside params the form has no input for go to the nearest group.
     resolver(fieldName) {
@@ -295,9 +284,7 @@ export function renderResult(res, jobId, job) {
   // Warnings
   const warns = arr(res.warnings);
   if (warns.length) {
-    nodes.push(h("section", { class: "card warnings-card", id: "gz-warnings" },
-      h("h3", {}, `Warnings (${warns.length})`),
-      h("ul", { class: "warnings" }, warns.map((w) => h("li", {}, typeof w === "string" ? w : (w.message || w.detail || JSON.stringify(w)))))));
+    nodes.push(warningItemsCard("gz-warnings", warns.map((w) => h("li", {}, typeof w === "string" ? w : (w.message || w.detail || JSON.stringify(w)))), { shown: Infinity }));
   }
 
   // Criteria

@@ -1,6 +1,6 @@
 // The resistance form: the craft from the hull or Savitsky's inputs, speeds, options, cases.
 
-import { h, fmt, field, selectField, clearErrors, showErrors, numVal, particulars, metadataKG, inputValue, isNum } from "../../core/ui.js";
+import { h, fmt, field, selectField, clearErrors, numVal, particulars, metadataKG, inputValue, isNum, busyOf, addRemovableRow, fieldErrors } from "../../core/ui.js";
 import { sectionsOf, displacementUnit, presetsOf } from "../../core/hull.js";
 import { fnToMps, mpsToFn, KNOT } from "../../core/units.js";
 import { loadingCard } from "../../forms/loading.js";
@@ -143,15 +143,7 @@ export function buildForm(hull, library) {
     const title = h("div", { class: "cmp-title" }, h("span", { class: "swatch" }), h("strong", {}, other.name || other.id), del);
     const el = h("div", { class: "cmp-row", "data-hull-id": String(other.id) }, title, h("div", { class: "row three" }, valF, kgF_, lcgF_));
     const row = { el, hull: other, scale: du.scale, modeSel, valIn, kgIn, lcgIn, valF, kgF: kgF_, lcgF: lcgF_ };
-    del.addEventListener("click", () => {
-      rows.splice(rows.indexOf(row), 1);
-      el.remove();
-      reindex();
-    });
-    rows.push(row);
-    cmpRows.append(el);
-    reindex();
-    return row;
+    return addRemovableRow(rows, row, { el, parent: cmpRows, del, reindex });
   }
   // Error locations of the compared hulls: params.cases.{k}.… with k = 1, 2, … in list order.
   function reindex() {
@@ -255,16 +247,7 @@ export function buildForm(hull, library) {
 
   function collect() {
     clearErrors(el);
-    const bad = (f, msg) => {
-      showErrors(el, { field: f.dataset.field.split("|")[0], detail: msg });
-      api_.revealErrors();
-      return null;
-    };
-    const num = (f, label) => {
-      const v = numVal(inp(f));
-      if (Number.isNaN(v)) return { err: bad(f, `${label}: not a number: '${inp(f).value}'`) };
-      return { v };
-    };
+    const { bad, num } = fieldErrors(el, () => api_.revealErrors());
     const water = inp(waterF).value;
     let craft;
     let label0;
@@ -348,10 +331,7 @@ export function buildForm(hull, library) {
   const api_ = {
     el,
     onSubmit: null,
-    busy(b) {
-      submitBtn.disabled = b;
-      submitBtn.textContent = b ? "Computing…" : "Compute resistance";
-    },
+    busy: busyOf(submitBtn),
     /** Open the collapsed "Air and appendage drag" when an error sits inside it. */
     revealErrors() {
       if (dragMore.querySelector(".field-error")) dragMore.open = true;

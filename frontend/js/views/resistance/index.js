@@ -9,9 +9,9 @@
 // as `cases` of the same job.
 
 import { api, asList } from "../../core/api.js";
-import { h } from "../../core/ui.js";
+import { h, placeholderCard } from "../../core/ui.js";
 import { jobRunner, progressBox } from "../../core/jobs.js";
-import { headerCard, hullCrumbs } from "../../core/hull.js";
+import { hullCrumbs, analysisPage } from "../../core/hull.js";
 import { buildForm } from "./form.js";
 import { renderResult } from "./result.js";
 
@@ -27,20 +27,10 @@ export async function render(root, params, ctx) {
 
   const form = buildForm(hull, library);
   const results = h("div", { id: "res-results", class: "stack" },
-    h("section", { class: "card placeholder-card" },
-      h("h3", {}, "No result yet"),
-      h("p", { class: "muted" }, "Set the loading and the speeds and press “Compute resistance”. Savitsky’s (1964) planing method "
-        + "runs on the worker; its progress appears here. For a hull, KG is needed (the centre of gravity above the keel).")));
+    placeholderCard("No result yet", "Set the loading and the speeds and press “Compute resistance”. Savitsky’s (1964) planing method "
+      + "runs on the worker; its progress appears here. For a hull, KG is needed (the centre of gravity above the keel)."));
   const progress = progressBox();
-
-  root.append(
-    headerCard(hull, "resistance"),
-    h("div", { class: "grid res-grid" },
-      h("section", { class: "card form-card" },
-        h("div", { class: "card-head" }, h("div", {}, h("h3", {}, "Craft and speeds"),
-          h("div", { class: "sub" }, "Calm-water resistance and power, Savitsky (1964)"))),
-        form.el),
-      h("div", { class: "stack" }, progress.el, results)));
+  root.append(...analysisPage(hull, "resistance", { grid: "res-grid", title: "Craft and speeds", sub: "Calm-water resistance and power, Savitsky (1964)", form: form.el, out: [progress.el, results] }));
 
   const jobs = jobRunner({
     ctx, form, results, progress,

@@ -1,7 +1,7 @@
 // The resistance result: summary, warnings, the per-speed table and the craft used.
 
 import { api } from "../../core/api.js";
-import { h, fmt, DASH, isNum } from "../../core/ui.js";
+import { h, fmt, DASH, isNum, warningItemsCard } from "../../core/ui.js";
 import { plotCard } from "../../core/plots.js";
 import { G } from "../../core/units.js";
 import { REGIMES, PORPOISING, X_AXES, SPEED_UNITS, arr, num, casesOf, forceUnit, powerUnit } from "./common.js";
@@ -113,12 +113,7 @@ function warningsCard(cases) {
       h("span", { class: "wtext" }, g.text),
       h("span", { class: "muted" }, ` — ${where}`)));
   }
-  const SHOWN = 8;
-  return h("section", { class: "card warnings-card", id: "res-warnings" },
-    h("h3", {}, `Validity warnings (${groups.size})`),
-    h("div", { class: "sub" }, "Where the method is extrapolated or a speed has no solution; per speed in the table below."),
-    h("ul", { class: "warnings" }, items.slice(0, SHOWN)),
-    items.length > SHOWN ? h("details", { class: "more" }, h("summary", {}, `${items.length - SHOWN} more`), h("ul", { class: "warnings" }, items.slice(SHOWN))) : null);
+  return warningItemsCard("res-warnings", items, { label: "Validity warnings", sub: "Where the method is extrapolated or a speed has no solution; per speed in the table below." });
 }
 
 function speedTable(cases, fu, pu) {

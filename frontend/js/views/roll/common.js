@@ -2,7 +2,7 @@
 // the encounter relations the forms use for hints, summary boxes and tables.
 
 import { api } from "../../core/api.js";
-import { h, fmt, DASH, field, markField, numVal, inputValue, isNum, designDraft, particulars, inp, r3 } from "../../core/ui.js";
+import { h, fmt, DASH, field, markField, numVal, inputValue, isNum, designDraft, particulars, inp, r3, clearErrors, busyOf, formCard, placeholderCard, warningItemsCard } from "../../core/ui.js";
 import { COLORS } from "../../core/plots.js";
 import { sectionsOf } from "../../core/hull.js";
 import { mpsToFn, KNOT } from "../../core/units.js";
@@ -107,14 +107,6 @@ export function readNum(f, label, { required = false } = {}) {
   return { v };
 }
 
-function formError(form, text) {
-  const box = form.querySelector(".form-error");
-  if (box) {
-    box.textContent = text;
-    box.hidden = !text;
-  }
-}
-
 /** A speed input with its unit (kn or m/s) and a hint with the other unit and Fn. */
 export function speedField({ id, fieldName, label = "Speed", mps = 0, L, unit = "kn", hint = "" }) {
   const f = field({ label, name: "speed", id, field: fieldName, min: 0 });
@@ -160,34 +152,39 @@ export function speedField({ id, fieldName, label = "Speed", mps = 0, L, unit = 
   return api_;
 }
 
-export function busyOf(btn, idle) {
-  return (b) => {
-    btn.disabled = b;
-    btn.textContent = b ? "Computing…" : idle;
+/**
+ * One analysis of the roll view as index.js runs it: its section (``prefix`` is the id, the title,
+ * ``sub`` and the form), the placeholder (``empty``: [title, text]) shown before a run, the submit
+ * button's busy state, and the form's submission of a ``kind`` job. Its params start from the ship
+ * card's roll case (with the given damping only where the analysis ``usesDamping``; none with
+ * ``shipCase: false``); ``collect(params)`` adds the card's fields and returns false if one is bad.
+ * ``render(res, job, shared)`` draws a result. The rest (fill, resolve, …) passes through.
+ */
+export function rollAnalysis({ shared, shipCase = true, prefix, title, kind, sub, form, submit, empty, collect, render, ...rest }) {
+  const a = {
+    prefix, title, kinds: [kind], form,
+    section: h("section", { class: "rl-section", id: prefix }, formCard(title, sub, form)),
+    placeholder: placeholderCard(...empty),
+    busy: busyOf(submit),
+    ...rest,
+    render: (res, job) => render(res, job, shared),
   };
+  form.addEventListener("submit", (ev) => {
+    ev.preventDefault();
+    clearErrors(form);
+    const base = shipCase ? rollCase(shared, { damping: a.usesDamping }) : {};
+    const params = { ...(base || {}) };
+    if (collect(params) && base) a.submit({ kind, params }); // a.submit: index.js, with the job runner
+    else revealErrors(a.section);
+  });
+  return a;
 }
 
-export function analysisSection({ prefix, title, sub, form }) {
-  return h("section", { class: "rl-section", id: prefix },
-    h("section", { class: "card form-card" },
-      h("div", { class: "card-head" }, h("div", {}, h("h3", {}, title), sub ? h("div", { class: "sub" }, sub) : null)),
-      form));
-}
-
-export function placeholder(title, text) {
-  return h("section", { class: "card placeholder-card" }, h("h3", {}, title), h("p", { class: "muted" }, text));
-}
-
+/** The result's warnings, each distinct message once. */
 export function warningsCard(id, list, sub) {
   const uniq = [...new Set(arr(list).map((w) => (typeof w === "string" ? w : (w && (w.message || JSON.stringify(w))) || "")).filter(Boolean))];
   if (!uniq.length) return null;
-  const SHOWN = 6;
-  const li = uniq.map((w) => h("li", {}, w));
-  return h("section", { class: "card warnings-card", id },
-    h("h3", {}, `Warnings (${uniq.length})`),
-    sub ? h("div", { class: "sub" }, sub) : null,
-    h("ul", { class: "warnings" }, li.slice(0, SHOWN)),
-    li.length > SHOWN ? h("details", { class: "more" }, h("summary", {}, `${li.length - SHOWN} more`), h("ul", { class: "warnings" }, li.slice(SHOWN))) : null);
+  return warningItemsCard(id, uniq.map((w) => h("li", {}, w)), { sub, shown: 6 });
 }
 
 /** A quantity/value/unit table from rows [key, label, value, unit, title?]. */
@@ -267,6 +264,16 @@ export function modelInfo(res) {
   return info;
 }
 
+/** The model table's damping rows: B1, B2, B3 (labelled per model) and where they came from. */
+function dampingRows(d, [b1, b2, b3]) {
+  return [
+    ["B1", b1, d.B1_Nms_per_rad, "N·m·s/rad"],
+    ["B2", b2, d.B2_Nms2_per_rad2, "N·m·s²/rad²"],
+    ["B3", b3, d.B3_Nms3_per_rad3, "N·m·s³/rad³"],
+    ["damping_source", "Damping from", d.source === "ikeda" ? `Ikeda at ${fmt(d.reference_amplitude_deg, { sig: 3 })}°, ${fmt(d.reference_omega_radps, { sig: 4 })} rad/s` : (d.source || DASH), ""],
+  ];
+}
+
 export function modelCard(info, res) {
   const d = info.damping || {};
   const three = info.model === "3dof" || res.model === "3dof";
@@ -283,10 +290,7 @@ export function modelCard(info, res) {
     ["A55_kgm2", "A55", info.A55_kgm2, "kg·m²"],
     ["B33_Nspm", "B33", info.B33_Nspm, "N·s/m"],
     ["B55_Nms_per_rad", "B55", info.B55_Nms_per_rad, "N·m·s/rad"],
-    ["B1", "Roll damping B1", d.B1_Nms_per_rad, "N·m·s/rad"],
-    ["B2", "Roll damping B2", d.B2_Nms2_per_rad2, "N·m·s²/rad²"],
-    ["B3", "Roll damping B3", d.B3_Nms3_per_rad3, "N·m·s³/rad³"],
-    ["damping_source", "Damping from", d.source === "ikeda" ? `Ikeda at ${fmt(d.reference_amplitude_deg, { sig: 3 })}°, ${fmt(d.reference_omega_radps, { sig: 4 })} rad/s` : (d.source || DASH), ""],
+    ...dampingRows(d, ["Roll damping B1", "Roll damping B2", "Roll damping B3"]),
     ["radiation", "Radiation forces", info.radiation || DASH, ""],
     ["dt_s", "Time step", info.dt_s, "s"],
   ].filter((r) => r[2] !== undefined && r[2] !== null) : [
@@ -297,10 +301,7 @@ export function modelCard(info, res) {
     ["A44_kgm2", "Added roll inertia A44", info.A44_kgm2, "kg·m²"],
     ["weight_N", "Weight W", info.weight_N, "N"],
     ["zeta_at_5deg", "Damping ratio ζ at 5°", info.zeta_at_5deg, "–"],
-    ["B1", "Damping B1 (linear)", d.B1_Nms_per_rad, "N·m·s/rad"],
-    ["B2", "Damping B2 (quadratic)", d.B2_Nms2_per_rad2, "N·m·s²/rad²"],
-    ["B3", "Damping B3 (cubic)", d.B3_Nms3_per_rad3, "N·m·s³/rad³"],
-    ["damping_source", "Damping from", d.source === "ikeda" ? `Ikeda at ${fmt(d.reference_amplitude_deg, { sig: 3 })}°, ${fmt(d.reference_omega_radps, { sig: 4 })} rad/s` : (d.source || DASH), ""],
+    ...dampingRows(d, ["Damping B1 (linear)", "Damping B2 (quadratic)", "Damping B3 (cubic)"]),
     ["dt_s", "Time step", info.dt_s, "s"],
   ].filter((r) => r[2] !== undefined);
   const comps = d.components_Nms_per_rad && typeof d.components_Nms_per_rad === "object" ? d.components_Nms_per_rad : null;
@@ -376,6 +377,12 @@ export function readNumsInto(params, specs) {
   return ok;
 }
 
+/** Put each [field, key, default] of ``params`` into its input (the inverse of readNumsInto): blank
+ * when neither is a number, or, with ``keep``, left as it is when ``params`` has no number. */
+export function fillNums(params, specs, { keep = false } = {}) {
+  for (const [f, k, dflt] of specs) if (!keep || isNum(params[k])) inp(f).value = inputValue(params[k] ?? dflt);
+}
+
 /** The speed field into ``target.speed_mps`` (left out when blank); false if it is not a number. */
 export function readSpeedInto(speed, target) {
   const u = speed.mps();
@@ -385,25 +392,6 @@ export function readSpeedInto(speed, target) {
   }
   if (u !== null) target.speed_mps = u;
   return true;
-}
-
-/** Submit the form's job (``collect()`` returns the body, or null after marking the errors);
- * ``runner()`` gives the job runner, which the card creates after its form. */
-export function submitOn(form, collect, runner) {
-  form.addEventListener("submit", (ev) => {
-    ev.preventDefault();
-    const body = collect();
-    if (body) runner().submit(body);
-  });
-}
-
-/** A card's request {kind, params}, or null with the section's errors revealed. */
-export function collected(ok, section, kind, params) {
-  if (!ok) {
-    revealErrors(section);
-    return null;
-  }
-  return { kind, params };
 }
 
 export { inp, r3 };

@@ -1,9 +1,9 @@
 // roll_decay: the form, and the result (peaks, period, fitted B1/B2, zeta against amplitude).
 
-import { h, fmt, field, selectField, clearErrors, markField, inputValue, isNum } from "../../core/ui.js";
+import { h, fmt, field, selectField, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, tracesCsv } from "../../core/plots.js";
 import { KNOT } from "../../core/units.js";
-import { RAD, arr, inp, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, rollCase, summaryBox, modelInfo, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
+import { RAD, arr, inp, speedField, warningsCard, qtyTable, summaryBox, modelInfo, readNumsInto, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
 
 // ---------- roll decay ----------
 
@@ -22,33 +22,22 @@ export function buildDecay(shared) {
     h("div", { class: "actions" }, submit, h("span", { class: "hint" }, "Released from rest at φ₀ in calm water at the speed; the period and damping are read back from the record (Himeno 1981; ITTC 7.5-02-07-04.5).")),
     h("div", { class: "form-error", role: "alert", hidden: true }));
 
-  function collect() {
-    clearErrors(form);
-    const base = rollCase(shared);
-    let ok = !!base;
-    const params = { ...(base || {}), model: inp(modelF).value };
-    if (!readSpeedInto(speed, params)) ok = false;
+  function collect(params) {
+    params.model = inp(modelF).value;
+    let ok = readSpeedInto(speed, params);
     if (!readNumsInto(params, [[phi0F, "initial_roll_deg", "Initial heel"], [durF, "duration_s", "Duration"], [dtF, "dt_s", "Time step"]])) ok = false;
-    return collected(ok, section, "roll_decay", params);
+    return ok;
   }
-  submitOn(form, collect, () => a);
   function fill(p) {
     if (p.model) inp(modelF).value = p.model;
     speed.set(isNum(p.speed_mps) ? p.speed_mps : 0);
-    inp(phi0F).value = inputValue(p.initial_roll_deg ?? 15);
-    inp(durF).value = inputValue(p.duration_s);
-    inp(dtF).value = inputValue(p.dt_s);
+    fillNums(p, [[phi0F, "initial_roll_deg", 15], [durF, "duration_s"], [dtF, "dt_s"]]);
   }
-  const section = analysisSection({ prefix: "rl-decay", title: "Roll decay", form,
-    sub: "Free roll decay from an initial heel: the peaks, the period against the linear formula, the fitted damping B1, B2 and the damping ratio against the amplitude." });
-  const a = {
-    prefix: "rl-decay", title: "Roll decay", kinds: ["roll_decay"], section, form, usesDamping: true,
-    placeholder: placeholder("No roll decay yet", "Press “Run roll decay”: the ship is released from the initial heel in calm water at the given speed."),
-    busy: busyOf(submit, "Run roll decay"),
-    fill,
-    render: (res, job) => renderDecay(res, job, shared),
-  };
-  return a;
+  return rollAnalysis({
+    shared, prefix: "rl-decay", title: "Roll decay", kind: "roll_decay", usesDamping: true, form, submit, collect, fill, render: renderDecay,
+    sub: "Free roll decay from an initial heel: the peaks, the period against the linear formula, the fitted damping B1, B2 and the damping ratio against the amplitude.",
+    empty: ["No roll decay yet", "Press “Run roll decay”: the ship is released from the initial heel in calm water at the given speed."],
+  });
 }
 
 /** ζ of a half cycle from (mean amplitude, decrement): δ = ln(φn/φn+1), ζ = δ/√(π² + δ²). */

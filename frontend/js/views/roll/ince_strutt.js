@@ -1,8 +1,8 @@
 // ince_strutt: the damped Mathieu chart with the ship's operating point.
 
-import { h, fmt, field, selectField, clearErrors, markField, numVal, inputValue, isNum } from "../../core/ui.js";
+import { h, fmt, field, selectField, markField, numVal, inputValue, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
-import { arr, inp, r3, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, rollCase, badge, numValOf, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
+import { arr, inp, r3, speedField, warningsCard, qtyTable, rollCase, badge, numValOf, readNumsInto, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
 
 // ---------- Ince–Strutt chart ----------
 
@@ -94,10 +94,9 @@ export function buildInceStrutt(shared) {
   shipOn.addEventListener("change", sync);
   [ndF, neF].forEach((f) => inp(f).addEventListener("input", sync));
 
-  function collect() {
-    clearErrors(form);
+  // The ship's roll case goes under params.ship, and only when the ship is marked.
+  function collect(params) {
     let ok = true;
-    const params = {};
     const m = inp(dampF).value;
     const grid = [[dminF, "delta_min", "δ from"], [dmaxF, "delta_max", "δ to"], [emaxF, "eps_max", "ε to"], [ndF, "n_delta", "δ points"], [neF, "n_eps", "ε points"]];
     if (m === "zeta") grid.push([zetaF, "zeta", "ζ"]);
@@ -122,21 +121,18 @@ export function buildInceStrutt(shared) {
       if (m === "none") params.c = 0;
       if (m === "none") delete params.zeta;
     }
-    return collected(ok, section, "ince_strutt", params);
+    return ok;
   }
-  submitOn(form, collect, () => a);
   function fill(p) {
     inp(dampF).value = p.c === 0 && p.ship ? "none" : isNum(p.c) ? "c" : isNum(p.zeta) && p.zeta > 0 ? "zeta" : p.ship ? "ship" : "none";
     if (isNum(p.c)) inp(cF).value = inputValue(p.c);
     if (isNum(p.zeta) && p.zeta > 0) inp(zetaF).value = inputValue(p.zeta);
-    for (const [f, k] of [[dminF, "delta_min"], [dmaxF, "delta_max"], [emaxF, "eps_max"], [ndF, "n_delta"], [neF, "n_eps"]]) if (isNum(p[k])) inp(f).value = inputValue(p[k]);
+    fillNums(p, [[dminF, "delta_min"], [dmaxF, "delta_max"], [emaxF, "eps_max"], [ndF, "n_delta"], [neF, "n_eps"]], { keep: true });
     shipOn.checked = !!p.ship;
     if (p.ship) {
       inp(srcF).value = "own";
       speed.set(p.ship.speed_mps ?? 0);
-      inp(headingF).value = inputValue(p.ship.heading_deg ?? 180);
-      inp(hF).value = inputValue(p.ship.wave_height_m);
-      inp(lamF).value = inputValue(p.ship.wave_length_m);
+      fillNums(p.ship, [[headingF, "heading_deg", 180], [hF, "wave_height_m"], [lamF, "wave_length_m"]]);
     }
     sync();
   }
@@ -146,15 +142,11 @@ export function buildInceStrutt(shared) {
     if (/^params\.ship\.speed_mps/.test(f)) return speed.el;
     return null;
   }
-  const section = analysisSection({ prefix: "rl-is", title: "Ince–Strutt chart", form,
-    sub: "Stability chart of the damped Mathieu equation (Floquet multipliers) with the ship's operating point δ = (ωφ/ωe)², ε = hδ on a regular wave." });
-  const a = {
-    prefix: "rl-is", title: "Ince–Strutt chart", kinds: ["ince_strutt"], section, form, usesDamping: true, resolve,
-    placeholder: placeholder("No chart yet", "Press “Compute chart”. With “Mark the ship”, the ship's GM variation on the wave, ωφ, ωe and ζ place it on the chart."),
-    busy: busyOf(submit, "Compute chart"),
-    fill,
-    render: (res, job) => renderInceStrutt(res, job, shared),
-  };
+  const a = rollAnalysis({
+    shared, shipCase: false, prefix: "rl-is", title: "Ince–Strutt chart", kind: "ince_strutt", usesDamping: true, form, submit, collect, fill, resolve, render: renderInceStrutt,
+    sub: "Stability chart of the damped Mathieu equation (Floquet multipliers) with the ship's operating point δ = (ωφ/ωe)², ε = hδ on a regular wave.",
+    empty: ["No chart yet", "Press “Compute chart”. With “Mark the ship”, the ship's GM variation on the wave, ωφ, ωe and ζ place it on the chart."],
+  });
   sync();
   return a;
 }

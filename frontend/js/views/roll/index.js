@@ -18,7 +18,7 @@
 import { api } from "../../core/api.js";
 import { h } from "../../core/ui.js";
 import { jobRunner, progressBox } from "../../core/jobs.js";
-import { headerCard, hullCrumbs } from "../../core/hull.js";
+import { headerCard, openHull } from "../../core/hull.js";
 import { remember, recall, forget, revealErrors, jobBar, geometry } from "./common.js";
 import { buildDecay } from "./decay.js";
 import { buildInceStrutt } from "./ince_strutt.js";
@@ -32,9 +32,8 @@ export const NAME = "roll";
 // ---------- the view ----------
 
 export async function render(root, params, ctx) {
-  const hull = await api.getHull(params.id);
-  if (!ctx.isCurrent()) return null;
-  hullCrumbs(ctx, hull, "Roll");
+  const hull = await openHull(ctx, params.id, "Roll");
+  if (!hull) return null;
   const geo = geometry(hull);
   const ship = buildShip(hull, geo);
   const shared = { hull, geo, ship, last: {} }; // last: the latest result per kind (for presets)

@@ -1,8 +1,8 @@
 // sgisc_parametric_roll: the IMO MSC.1/Circ.1627 parametric-roll criteria, levels 1 and 2.
 
-import { h, fmt, DASH, field, selectField, clearErrors, markField, inputValue, isNum, particulars } from "../../core/ui.js";
+import { h, fmt, DASH, field, selectField, isNum, particulars } from "../../core/ui.js";
 import { fnToMps } from "../../core/units.js";
-import { arr, num, inp, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, rollCase, badge, isScalar, colHead, cellOf, dictTable, verdictClass, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
+import { arr, num, inp, speedField, warningsCard, badge, isScalar, colHead, cellOf, dictTable, verdictClass, readNumsInto, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
 
 // ---------- IMO SGISC parametric roll ----------
 
@@ -24,38 +24,27 @@ export function buildSgisc(shared) {
     h("div", { class: "row four" }, tphiF, lenF, dfullF, h("div", {})),
     h("div", { class: "actions" }, submit, h("span", { class: "hint" }, "Level 1 (ΔGM1/GM against R_PR); if vulnerable, Level 2: C1 over 16 wave cases and C2 by 1-DOF roll simulations in head and following seas.")),
     h("div", { class: "form-error", role: "alert", hidden: true }));
-  function collect() {
-    clearErrors(form);
-    const base = rollCase(shared, { damping: false });
-    let ok = !!base;
-    const params = { ...(base || {}), sharp_bilge: sharp.checked, c2: inp(c2F).value };
+  function collect(params) {
+    params.sharp_bilge = sharp.checked;
+    params.c2 = inp(c2F).value;
     // Level 2's C2 simulates with Ikeda's damping: the ship card's bilge keels go with it.
     const dm = shared.ship.collectDamping();
     if (dm && dm.bilge_keels) params.bilge_keels = dm.bilge_keels;
-    if (!readSpeedInto(speed, params)) ok = false;
+    let ok = readSpeedInto(speed, params);
     if (!readNumsInto(params, [[bkF, "bilge_keel_area_m2", "Bilge keel area"], [tphiF, "roll_period_s", "Roll period"], [lenF, "length_m", "L"], [dfullF, "full_load_draft_m", "Full-load draft"]])) ok = false;
-    return collected(ok, section, "sgisc_parametric_roll", params);
+    return ok;
   }
-  submitOn(form, collect, () => a);
   function fill(p) {
     if (isNum(p.speed_mps)) speed.set(p.speed_mps);
-    inp(bkF).value = inputValue(p.bilge_keel_area_m2 ?? 0);
     sharp.checked = !!p.sharp_bilge;
     if (p.c2) inp(c2F).value = p.c2;
-    inp(tphiF).value = inputValue(p.roll_period_s);
-    inp(lenF).value = inputValue(p.length_m);
-    inp(dfullF).value = inputValue(p.full_load_draft_m);
+    fillNums(p, [[bkF, "bilge_keel_area_m2", 0], [tphiF, "roll_period_s"], [lenF, "length_m"], [dfullF, "full_load_draft_m"]]);
   }
-  const section = analysisSection({ prefix: "rl-sg", title: "IMO SGISC parametric roll", form,
-    sub: "Second generation intact stability criteria, parametric rolling (IMO MSC.1/Circ.1627 §2.4), Levels 1 and 2." });
-  const a = {
-    prefix: "rl-sg", title: "IMO SGISC parametric roll", kinds: ["sgisc_parametric_roll"], section, form, usesDamping: false,
-    placeholder: placeholder("No assessment yet", "Set the service speed and the bilge keels and press “Assess”. The ship card's loading is used; Level 2's roll simulations use Ikeda's damping (with the ship card's bilge keels, if any), not given B1, B2."),
-    busy: busyOf(submit, "Assess"),
-    fill,
-    render: (res, job) => renderSgisc(res, job),
-  };
-  return a;
+  return rollAnalysis({
+    shared, prefix: "rl-sg", title: "IMO SGISC parametric roll", kind: "sgisc_parametric_roll", usesDamping: false, form, submit, collect, fill, render: renderSgisc,
+    sub: "Second generation intact stability criteria, parametric rolling (IMO MSC.1/Circ.1627 §2.4), Levels 1 and 2.",
+    empty: ["No assessment yet", "Set the service speed and the bilge keels and press “Assess”. The ship card's loading is used; Level 2's roll simulations use Ikeda's damping (with the ship card's bilge keels, if any), not given B1, B2."],
+  });
 }
 
 function renderSgisc(res) {

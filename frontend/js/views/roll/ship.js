@@ -1,7 +1,7 @@
 // The roll view's ship card: loading (from the hull's loading conditions) and roll damping.
 
 import { api } from "../../core/api.js";
-import { h, clear, fmt, field, clearErrors, inputValue, isNum } from "../../core/ui.js";
+import { h, clear, fmt, field, clearErrors, inputValue, isNum, formCard } from "../../core/ui.js";
 import { loadingCard } from "../../forms/loading.js";
 import { G } from "../../core/units.js";
 import { inp, r3, readNum } from "./common.js";
@@ -44,12 +44,12 @@ export function buildShip(hull, geo) {
       h("label", {}, dIkeda, " Ikeda's method"), h("label", {}, dGiven, " given B1, B2, B3")),
     ikedaBox, givenBox);
 
-  const el = h("section", { class: "card form-card rl-ship", id: "rl-ship", "data-field": "params.hull_id" },
-    h("div", { class: "card-head" }, h("div", {}, h("h3", {}, "Ship"), h("div", { class: "sub" }, "Loading and roll damping, shared by every analysis on this page"))),
+  const el = formCard("Ship", "Loading and roll damping, shared by every analysis on this page",
     h("div", { class: "form compact", id: "rl-ship-form" },
       card.el,
       dampSet,
-      h("div", { class: "form-error", role: "alert", hidden: true })));
+      h("div", { class: "form-error", role: "alert", hidden: true })),
+    { cls: "rl-ship", id: "rl-ship", "data-field": "params.hull_id" });
 
   let gmTimer = null;
   let gmSeq = 0;

@@ -1,10 +1,10 @@
 // roll_simulation: the form, and the result (time series, capsize, the Mathieu operating point).
 
 import { api } from "../../core/api.js";
-import { h, fmt, field, selectField, clearErrors, markField, numVal, inputValue, isNum } from "../../core/ui.js";
+import { h, fmt, field, selectField, numVal, inputValue, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { fnToMps, waveLength, wavePeriod, KNOT } from "../../core/units.js";
-import { arr, inp, r3, readNum, speedField, busyOf, analysisSection, placeholder, warningsCard, qtyTable, AXIS, rollCase, knownOmegaPhi, WAVE_TYPES, summaryBox, badge, modelInfo, modelCard, readNumsInto, readSpeedInto, submitOn, collected } from "./common.js";
+import { arr, inp, r3, speedField, warningsCard, qtyTable, AXIS, knownOmegaPhi, WAVE_TYPES, summaryBox, badge, modelInfo, modelCard, readNumsInto, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
 
 export function buildSimulation(shared) {
   const { geo } = shared;
@@ -116,12 +116,9 @@ export function buildSimulation(shared) {
     sync();
   });
 
-  function collect() {
-    clearErrors(form);
-    const base = rollCase(shared);
-    let ok = !!base;
-    const params = { ...(base || {}), model: inp(modelF).value };
-    if (!readSpeedInto(speed, params)) ok = false;
+  function collect(params) {
+    params.model = inp(modelF).value;
+    let ok = readSpeedInto(speed, params);
     const wave = { type: inp(waveTypeF).value };
     const fields = [[headingF, "heading_deg", "Heading", params], [durF, "duration_s", "Duration", params], [dtF, "dt_s", "Time step", params], [phi0F, "initial_roll_deg", "Initial roll", params]];
     if (wave.type === "regular") fields.push([hF, "height_m", "Wave height", wave], [lamF, "length_m", "Wave length", wave]);
@@ -129,9 +126,8 @@ export function buildSimulation(shared) {
     if (!readNumsInto(params, fields)) ok = false;
     params.wave = wave;
     if (params.model === "3dof") params.radiation = inp(radF).value;
-    return collected(ok, section, "roll_simulation", params);
+    return ok;
   }
-  submitOn(form, collect, () => a);
 
   function fill(p) {
     if (p.model) inp(modelF).value = p.model;
@@ -139,30 +135,20 @@ export function buildSimulation(shared) {
     inp(headingF).value = inputValue(p.heading_deg ?? 180);
     const w = p.wave || { type: "none" };
     inp(waveTypeF).value = w.type || "none";
-    if (isNum(w.height_m)) inp(hF).value = inputValue(w.height_m);
-    if (isNum(w.length_m)) inp(lamF).value = inputValue(w.length_m);
-    if (isNum(w.Hs_m)) inp(hsF).value = inputValue(w.Hs_m);
-    if (isNum(w.Tp_s)) inp(tpF).value = inputValue(w.Tp_s);
-    if (isNum(w.gamma)) inp(gammaF).value = inputValue(w.gamma);
-    if (isNum(w.seed)) inp(seedF).value = String(w.seed);
-    if (isNum(p.duration_s)) inp(durF).value = inputValue(p.duration_s);
-    if (isNum(p.dt_s)) inp(dtF).value = inputValue(p.dt_s);
-    if (isNum(p.initial_roll_deg)) inp(phi0F).value = inputValue(p.initial_roll_deg);
+    // A job leaves out what it did not set: those inputs keep their values.
+    fillNums(w, [[hF, "height_m"], [lamF, "length_m"], [hsF, "Hs_m"], [tpF, "Tp_s"], [gammaF, "gamma"]], { keep: true });
+    if (isNum(w.seed)) inp(seedF).value = String(w.seed); // an integer: not rounded like the others
+    fillNums(p, [[durF, "duration_s"], [dtF, "dt_s"], [phi0F, "initial_roll_deg"]], { keep: true });
     if (p.radiation) inp(radF).value = p.radiation;
     presetNote.textContent = "";
     sync();
   }
 
-  const section = analysisSection({ prefix: "rl-sim", title: "Time-domain simulation", form,
-    sub: "Nonlinear roll in calm water, a regular wave or an irregular sea: roll, pitch, heave and the wave at G against time, capsize, and the Mathieu operating point on a regular wave." });
-  const a = {
-    prefix: "rl-sim", title: "Time-domain simulation", kinds: ["roll_simulation"], section, form, usesDamping: true,
-    placeholder: placeholder("No simulation yet", "Set the ship, the speed, the sea and the duration and press “Run simulation” — or start from the seed 001 preset (parametric roll in head seas on λ = L)."),
-    busy: busyOf(submit, "Run simulation"),
-    fill,
-    render: (res, job) => renderSimulation(res, job, shared),
-    sync,
-  };
+  const a = rollAnalysis({
+    shared, prefix: "rl-sim", title: "Time-domain simulation", kind: "roll_simulation", usesDamping: true, form, submit, collect, fill, render: renderSimulation, sync,
+    sub: "Nonlinear roll in calm water, a regular wave or an irregular sea: roll, pitch, heave and the wave at G against time, capsize, and the Mathieu operating point on a regular wave.",
+    empty: ["No simulation yet", "Set the ship, the speed, the sea and the duration and press “Run simulation” — or start from the seed 001 preset (parametric roll in head seas on λ = L)."],
+  });
   sync();
   shared.sim = a;
   return a;

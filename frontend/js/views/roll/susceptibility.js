@@ -1,9 +1,9 @@
 // susceptibility_map: roll amplitude over speed x wave per wave height (a fanned-out job).
 
-import { h, fmt, field, selectField, clearErrors, markField, inputValue, isNum } from "../../core/ui.js";
+import { h, fmt, field, selectField, markField, inputValue, isNum } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { fnToMps, mpsToFn, waveLength, waveOmega, KNOT } from "../../core/units.js";
-import { arr, num, inp, r3, parseList, readNum, busyOf, analysisSection, placeholder, warningsCard, rollCase, readNumsInto, submitOn, collected } from "./common.js";
+import { arr, num, inp, r3, parseList, warningsCard, readNumsInto, rollAnalysis, fillNums } from "./common.js";
 
 // ---------- susceptibility map ----------
 
@@ -71,11 +71,9 @@ export function buildSusceptibility(shared) {
     sync();
   });
 
-  function collect() {
-    clearErrors(form);
-    const base = rollCase(shared);
-    let ok = !!base;
-    const params = { ...(base || {}), x_axis: inp(xAxisF).value };
+  function collect(params) {
+    let ok = true;
+    params.x_axis = inp(xAxisF).value;
     const { s, hh, x } = lists();
     for (const [r, f, k, conv] of [[s, speedsF, "speeds_mps", (v) => Number(toMps(v).toPrecision(10))], [hh, heightsF, "heights_m", (v) => v], [x, xF, "x_values", (v) => v]]) {
       if (r.err) {
@@ -84,9 +82,8 @@ export function buildSusceptibility(shared) {
       } else if (r.list.length) params[k] = r.list.map(conv);
     }
     if (!readNumsInto(params, [[headingF, "heading_deg", "Heading"], [durF, "duration_s", "Duration"], [dtF, "dt_s", "Time step"], [phi0F, "initial_roll_deg", "Initial roll"], [stepF, "heel_step_deg", "Heel step"]])) ok = false;
-    return collected(ok, section, "susceptibility_map", params);
+    return ok;
   }
-  submitOn(form, collect, () => a);
   function fill(p) {
     const u = inp(unitF).value;
     if (Array.isArray(p.speeds_mps)) inp(speedsF).value = p.speeds_mps.map((v) => inputValue(Number((v / (u === "kn" ? KNOT : 1)).toPrecision(4)))).join(", ");
@@ -96,22 +93,14 @@ export function buildSusceptibility(shared) {
       lastX = p.x_axis;
     }
     if (Array.isArray(p.x_values)) inp(xF).value = p.x_values.map(inputValue).join(", ");
-    inp(headingF).value = inputValue(p.heading_deg ?? 180);
-    inp(durF).value = inputValue(p.duration_s);
-    inp(dtF).value = inputValue(p.dt_s);
-    inp(phi0F).value = inputValue(p.initial_roll_deg ?? 1);
-    inp(stepF).value = inputValue(p.heel_step_deg ?? 1);
+    fillNums(p, [[headingF, "heading_deg", 180], [durF, "duration_s"], [dtF, "dt_s"], [phi0F, "initial_roll_deg", 1], [stepF, "heel_step_deg", 1]]);
     sync();
   }
-  const section = analysisSection({ prefix: "rl-sm", title: "Susceptibility map", form,
-    sub: "Steady roll amplitude of the 1-DOF model over ship speed × wave length (or frequency) per wave height — where parametric roll builds up (seed 001 Figs. 18, 30–31)." });
-  const a = {
-    prefix: "rl-sm", title: "Susceptibility map", kinds: ["susceptibility_map"], section, form, usesDamping: true,
-    placeholder: placeholder("No map yet", "Set the speeds, wave heights and wave lengths and press “Compute map”. The work is split over the workers (one part per height and wave); the progress bar counts the parts."),
-    busy: busyOf(submit, "Compute map"),
-    fill,
-    render: (res, job) => renderSusceptibility(res, job, shared, inp(unitF).value),
-  };
+  const a = rollAnalysis({
+    shared, prefix: "rl-sm", title: "Susceptibility map", kind: "susceptibility_map", usesDamping: true, form, submit, collect, fill, render: (res, job) => renderSusceptibility(res, job, shared, inp(unitF).value),
+    sub: "Steady roll amplitude of the 1-DOF model over ship speed × wave length (or frequency) per wave height — where parametric roll builds up (seed 001 Figs. 18, 30–31).",
+    empty: ["No map yet", "Set the speeds, wave heights and wave lengths and press “Compute map”. The work is split over the workers (one part per height and wave); the progress bar counts the parts."],
+  });
   sync();
   return a;
 }

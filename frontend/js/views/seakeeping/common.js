@@ -2,7 +2,7 @@
 // the result toolbar and the conventions block.
 
 import { api } from "../../core/api.js";
-import { h, fmt, particulars, inputValue, isNum, designDraft, inp, r3 } from "../../core/ui.js";
+import { h, fmt, particulars, inputValue, isNum, designDraft, inp, r3, warningItemsCard } from "../../core/ui.js";
 import { sectionsOf } from "../../core/hull.js";
 import { mpsToFn } from "../../core/units.js";
 
@@ -89,12 +89,7 @@ export function links(jobId, kind) {
 export function warningsCard(id, groups, sub) {
   if (!groups.size) return null;
   const items = [...groups.entries()].map(([text, where]) => h("li", {}, h("span", { class: "wtext" }, text), where.size ? h("span", { class: "muted" }, ` — ${[...where].join("; ")}`) : null));
-  const SHOWN = 8;
-  return h("section", { class: "card warnings-card", id },
-    h("h3", {}, `Warnings (${groups.size})`),
-    sub ? h("div", { class: "sub" }, sub) : null,
-    h("ul", { class: "warnings" }, items.slice(0, SHOWN)),
-    items.length > SHOWN ? h("details", { class: "more" }, h("summary", {}, `${items.length - SHOWN} more`), h("ul", { class: "warnings" }, items.slice(SHOWN))) : null);
+  return warningItemsCard(id, items, { sub });
 }
 
 export function addWarning(groups, text, where) {

@@ -1,7 +1,7 @@
 // The seakeeping form: loading, the RAO set (speeds, headings, frequencies) and the MSI set
 // (sea state, speed, heading, deck points and grid).
 
-import { h, fmt, field, selectField, clearErrors, showErrors, numVal, inputValue, isNum } from "../../core/ui.js";
+import { h, fmt, field, selectField, clearErrors, numVal, inputValue, isNum, busyOf, addRemovableRow, fieldErrors } from "../../core/ui.js";
 import { loadingCard } from "../../forms/loading.js";
 import { fnToMps, mpsToFn, waveLength, waveOmega, G, KNOT } from "../../core/units.js";
 import { MAX_SPEEDS, MAX_OMEGAS, MAX_POINTS, MAX_GRID, HEADINGS, SEA_PRESETS, SPECTRA, SPEED_UNITS, inp, r3, parseList, num } from "./common.js";
@@ -106,16 +106,7 @@ export function buildForm(hull, geo) {
     const cells = [labelIn, xIn, yIn, zIn].map((i) => h("div", { class: "field" }, i));
     const del = h("button", { type: "button", class: "btn small ghost pt-del", title: "Remove this point" }, "✕");
     const tr = h("tr", { class: "pt-row" }, cells.map((c, i) => h("td", { class: i ? "num" : null }, c)), h("td", {}, del));
-    const row = { tr, labelIn, xIn, yIn, zIn, cells };
-    del.addEventListener("click", () => {
-      pointRows.splice(pointRows.indexOf(row), 1);
-      tr.remove();
-      reindex();
-    });
-    pointRows.push(row);
-    pointsBody.append(tr);
-    reindex();
-    return row;
+    return addRemovableRow(pointRows, { tr, labelIn, xIn, yIn, zIn, cells }, { el: tr, parent: pointsBody, del, reindex });
   }
   function reindex() {
     pointRows.forEach((r, i) => {
@@ -325,16 +316,7 @@ export function buildForm(hull, geo) {
   syncGrid();
 
   // --- collecting the bodies
-  const bad = (target, msg) => {
-    showErrors(el, { field: target.dataset.field.split("|")[0], detail: msg });
-    api_.revealErrors();
-    return null;
-  };
-  const numOf = (f, label) => {
-    const v = numVal(inp(f));
-    if (Number.isNaN(v)) return { err: bad(f, `${label}: not a number: '${inp(f).value}'`) };
-    return { v };
-  };
+  const { bad, num: numOf } = fieldErrors(el, () => api_.revealErrors());
   function collectLoading() {
     const ld = card.read();
     if (!ld) api_.revealErrors();
@@ -479,10 +461,6 @@ export function buildForm(hull, geo) {
     if (/^params\.headings_deg/.test(f)) return headingsF;
     return null;
   };
-  const busyOf = (btn, idle) => (b) => {
-    btn.disabled = b;
-    btn.textContent = b ? "Computing…" : idle;
-  };
 
   const api_ = {
     el,
@@ -496,8 +474,8 @@ export function buildForm(hull, geo) {
       else if (errs.some((e) => e.closest("#sk-rao-set")) && mode !== "rao") setMode("rao");
       if (errs[0] && errs[0].scrollIntoView) errs[0].scrollIntoView({ block: "nearest" });
     },
-    rao: { el, resolver, busy: busyOf(raoSubmit, "Compute RAOs"), fill: fillRao },
-    msi: { el, resolver, busy: busyOf(msiSubmit, "Compute MSI"), fill: fillMsi },
+    rao: { el, resolver, busy: busyOf(raoSubmit), fill: fillRao },
+    msi: { el, resolver, busy: busyOf(msiSubmit), fill: fillMsi },
   };
   updateSpeedHint();
   updateFreqHint();

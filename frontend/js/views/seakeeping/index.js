@@ -12,10 +12,10 @@
 // its kind, shows that analysis and refills the form from the job's params.
 
 import { api } from "../../core/api.js";
-import { h, fmt, isNum } from "../../core/ui.js";
+import { h, fmt, isNum, placeholderCard } from "../../core/ui.js";
 import { renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { jobRunner, progressBox } from "../../core/jobs.js";
-import { headerCard, hullCrumbs } from "../../core/hull.js";
+import { openHull, analysisPage } from "../../core/hull.js";
 import { G } from "../../core/units.js";
 import { geometry, halfBreadthsAt, arr, num } from "./common.js";
 import { buildForm } from "./form.js";
@@ -25,18 +25,16 @@ import { renderRao } from "./rao.js";
 export const NAME = "seakeeping";
 
 export async function render(root, params, ctx) {
-  const hull = await api.getHull(params.id);
-  if (!ctx.isCurrent()) return null;
-  hullCrumbs(ctx, hull, "Seakeeping");
+  const hull = await openHull(ctx, params.id, "Seakeeping");
+  if (!hull) return null;
   const geo = geometry(hull);
   const form = buildForm(hull, geo);
 
-  const placeholder = (title, text) => h("section", { class: "card placeholder-card" }, h("h3", {}, title), h("p", { class: "muted" }, text));
   const raoResults = h("div", { id: "sk-rao-results", class: "stack" },
-    placeholder("No RAOs yet", "Set the loading (with the radii of gyration kxx and kyy), the speeds, headings and wave frequencies, "
+    placeholderCard("No RAOs yet", "Set the loading (with the radii of gyration kxx and kyy), the speeds, headings and wave frequencies, "
       + "and press “Compute RAOs”. Strip theory (Salvesen–Tuck–Faltinsen) runs on the worker; its progress appears here."));
   const msiResults = h("div", { id: "sk-msi-results", class: "stack", hidden: true },
-    placeholder("No MSI result yet", "Set the sea state, speed, heading and the deck points and press “Compute MSI”. "
+    placeholderCard("No MSI result yet", "Set the sea state, speed, heading and the deck points and press “Compute MSI”. "
       + "The vertical accelerations at the points give the Motion Sickness Incidence (O’Hanlon & McCauley) after the exposure time; "
       + "a deck grid gives the heat map."));
   const raoProgress = progressBox();
@@ -64,14 +62,8 @@ export async function render(root, params, ctx) {
   };
   form.onMode("rao");
 
-  root.append(
-    headerCard(hull, "seakeeping"),
-    h("div", { class: "grid sk-grid" },
-      h("section", { class: "card form-card" },
-        h("div", { class: "card-head" }, h("div", {}, h("h3", {}, "Seakeeping in waves"),
-          h("div", { class: "sub" }, "Linear motions in regular waves (RAOs) and motion sickness at deck points"))),
-        form.el),
-      h("div", { class: "stack" }, raoProgress.el, raoResults, msiProgress.el, msiResults)));
+  root.append(...analysisPage(hull, "seakeeping", { grid: "sk-grid", title: "Seakeeping in waves", sub: "Linear motions in regular waves (RAOs) and motion sickness at deck points",
+    form: form.el, out: [raoProgress.el, raoResults, msiProgress.el, msiResults] }));
 
   if (params.jobId) {
     // Which analysis the job in the URL is: show its form and result.

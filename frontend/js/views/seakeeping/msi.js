@@ -1,6 +1,6 @@
 // MSI results: deck points' accelerations and MSI, the spectra, the regular-wave curves and the heat map.
 
-import { h, fmt, DASH, isNum, escapeHtml } from "../../core/ui.js";
+import { h, fmt, DASH, isNum, escapeHtml, placeholderCard } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { SPECTRA, arr, num, toolbar, links, warningsCard, addWarning, conventionsBlock, hdg, speedLabel } from "./common.js";
 import { drawMap } from "./index.js";
@@ -68,8 +68,7 @@ export function renderMsi(res, jobId, job, geo, hull) {
     plots.push(mapCard.plotEl);
     readies.push(drawMap(mapCard, res, pts, geo, hull, params));
   } else {
-    nodes.push(h("section", { class: "card placeholder-card", id: "sk-msi-map-none" }, h("h3", {}, "MSI over the deck"),
-      h("p", { class: "muted" }, "Tick “Deck grid for the heat map” in the form to map the MSI over the deck.")));
+    nodes.push(placeholderCard("MSI over the deck", "Tick “Deck grid for the heat map” in the form to map the MSI over the deck.", "sk-msi-map-none"));
   }
   const conv = conventionsBlock(res.conventions);
   if (conv || res.msi_frequency) {

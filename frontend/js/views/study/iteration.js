@@ -1,6 +1,6 @@
 // One iteration: summary, measured against model, classical decay analysis, damping, tables.
 
-import { h, fmt, DASH, isNum, splitUnit } from "../../core/ui.js";
+import { h, fmt, DASH, isNum, splitUnit, warningItemsCard } from "../../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv, plotText } from "../../core/plots.js";
 import { arr, MODEL_COLOR, SHADE, quantity, withUnit, unitText, recordColor } from "./common.js";
 import { showParticulars } from "./header.js";
@@ -277,7 +277,7 @@ export function renderIteration(it, study) {
       h("div", { class: "sub" }, "The base model's calibration parameters and those of the iteration's effects, fitted together to the data."))),
     h("div", { class: "table-wrap" }, paramTable(arr(it.parameter_rows), it.effect_titles))));
   const warn = arr(it.warnings);
-  if (warn.length) nodes.push(h("section", { class: "card warnings-card", id: "st-warnings" }, h("h3", {}, `Warnings (${warn.length})`), h("ul", { class: "warnings" }, warn.map((w) => h("li", {}, String(w))))));
+  if (warn.length) nodes.push(warningItemsCard("st-warnings", warn.map((w) => h("li", {}, String(w))), { shown: Infinity }));
   return { nodes, plots, ready: Promise.all(ready) };
 }
 
