@@ -42,3 +42,20 @@ def test_bad_hydrostatics_queries(client_without_worker, stored_hull_id, params,
     assert r.status_code == 422, r.text
     assert r.headers["content-type"].startswith("application/problem+json")
     assert field in r.json()["detail"]
+
+
+@pytest.mark.parametrize("KG, kxx", [(0.5, 0.7), (0.2, 0.35)])
+def test_roll_period_without_added_inertia(client_without_worker, stored_hull_id, KG, kxx):
+    """With kxx_m the answer adds T = 2 pi kxx / sqrt(g GMt), the roll period of the ship alone:
+    the conftest box at T = 0.4 m has GMt = T/2 + B^2/(12T) - KG (analytic), so T is known in
+    closed form; relative 1e-9. At KG above KM (GMt < 0) the period is null, not a number."""
+    q = {"draft_m": 0.4, "KG_m": KG, "kxx_m": kxx}
+    h = client_without_worker.get(f"/api/v1/hulls/{stored_hull_id}/hydrostatics", params=q).json()
+    gm = 0.2 + 4 / 4.8 - KG
+    assert h["kxx_m"] == kxx
+    assert h["roll_period_dry_s"] == pytest.approx(2 * math.pi * kxx / math.sqrt(9.80665 * gm), rel=1e-9)
+    unstable = client_without_worker.get(f"/api/v1/hulls/{stored_hull_id}/hydrostatics",
+                                         params={**q, "KG_m": 1.2}).json()
+    assert unstable["gmt_m"] < 0 and unstable["roll_period_dry_s"] is None
+    bad = client_without_worker.get(f"/api/v1/hulls/{stored_hull_id}/hydrostatics", params={**q, "kxx_m": -1})
+    assert bad.status_code == 422 and "kxx_m" in bad.text

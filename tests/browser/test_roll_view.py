@@ -264,3 +264,36 @@ def test_roll_view_sgisc_rows(page, base_url):
     assert l1["delta_gm1_over_gm"] == pytest.approx(l1["delta_gm1_m"] / l1["gm_m"], rel=1e-9)
     assert res["verdict"] in page.inner_text("#rl-sg-verdict")
     assert_no_js_errors(page)
+
+
+def test_sgisc_form_is_built_from_the_params_schema(page, base_url):
+    """The SGISC card's fields come from GET /api/v1/kinds (the kind's pydantic contract), not
+    from numbers written in the view: the C2 choices are the schema's enum in its order, the
+    default choice is the schema's default, the bilge-keel input's minimum and value are the
+    schema's minimum and default (exact), the roll period's minimum is its exclusive minimum.
+    A value the schema refuses (roll period 0 s: exclusiveMinimum 0) is stopped at its field
+    with the field's label and the bound, and no job is submitted."""
+    kinds = httpx.get(f"{base_url}/api/v1/kinds", timeout=30).json()["kinds"]
+    schema = next(k for k in kinds if k["name"] == "sgisc_parametric_roll")["params_schema"]["properties"]
+    hull = demo_hull(base_url, NAME)
+    page.goto(f"/#/hulls/{hull['id']}/roll")
+    page.wait_for_selector("#rl-sg-form")
+    options = page.eval_on_selector_all("#rl-sg-c2 option", "els => els.map(e => e.value)")
+    assert options == schema["c2"]["enum"]
+    assert page.input_value("#rl-sg-c2") == schema["c2"]["default"]
+    bk = schema["bilge_keel_area_m2"]
+    assert float(page.get_attribute("#rl-sg-bk", "min")) == bk["minimum"]
+    assert float(page.input_value("#rl-sg-bk")) == bk["default"]
+    tphi = next(s for s in schema["roll_period_s"]["anyOf"] if s.get("type") == "number")
+    assert float(page.get_attribute("#rl-sg-tphi", "min")) == tphi["exclusiveMinimum"]
+    assert page.is_checked("#rl-sg-sharp") is schema["sharp_bilge"]["default"]
+    jobs_before = len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"])
+    page.fill("#rl-sg-tphi", "0")
+    page.click("#rl-sg-submit")
+    err = page.locator("[data-field='params.roll_period_s'] .field-error")
+    err.wait_for()
+    assert "Roll period" in err.inner_text() and "> 0" in err.inner_text()
+    assert page.get_attribute("#rl-sg-tphi", "aria-invalid") == "true"
+    page.wait_for_timeout(300)
+    assert len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"]) == jobs_before
+    assert_no_js_errors(page)

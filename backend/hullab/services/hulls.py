@@ -21,6 +21,7 @@ from hullab.db.session import Database
 from hullab.jobs.registry import columns_to_csv
 from hullab.physics.constants import WATER_DENSITY
 from hullab.physics.equilibrium import equilibrium_hydrostatics
+from hullab.physics.roll.natural_period import dry_roll_period_s
 from hullab.physics.errors import location_of
 from hullab.physics.hull.generators import GENERATORS, generate
 from hullab.physics.hull.readers import read_hull
@@ -159,9 +160,20 @@ def _at_draft(hull: Hull, draft_m: float, trim_deg: float, KG_m: float | None, w
 
 def hydrostatics_query(session: Session, hull_id: int, *, draft_m: float | None, trim_deg: float,
                        KG_m: float | None, water: str, displacement_kg: float | None,
-                       LCG_m: float | None) -> dict:
+                       LCG_m: float | None, kxx_m: float | None = None) -> dict:
     """At ``draft_m`` and ``trim_deg``; or floating freely at ``displacement_kg`` with ``LCG_m``
-    (omitted: even keel), draft and trim then solved."""
+    (omitted: even keel), draft and trim then solved; with ``kxx_m`` (and KG) also the roll
+    period without added inertia."""
+    out = _hydrostatics_at(session, hull_id, draft_m=draft_m, trim_deg=trim_deg, KG_m=KG_m, water=water,
+                           displacement_kg=displacement_kg, LCG_m=LCG_m)
+    if kxx_m is not None:
+        out["kxx_m"] = kxx_m
+        out["roll_period_dry_s"] = dry_roll_period_s(out.get("gmt_m"), kxx_m)
+    return out
+
+
+def _hydrostatics_at(session: Session, hull_id: int, *, draft_m: float | None, trim_deg: float,
+                     KG_m: float | None, water: str, displacement_kg: float | None, LCG_m: float | None) -> dict:
     hull = get_hull(session, hull_id)
     if (draft_m is None) == (displacement_kg is None):
         raise invalid([("draft_m", "give exactly one of draft_m and displacement_kg")])

@@ -122,6 +122,8 @@ export const api = {
     return resp.json();
   },
   generators: () => request("GET", "/generators"),
+  /** Every job kind with the JSON Schema of its params and of its result. */
+  kinds: () => request("GET", "/kinds"),
   listHulls: () => request("GET", "/hulls"),
   getHull: (id) => request("GET", `/hulls/${encodeURIComponent(id)}`),
   deleteHull: (id) => request("DELETE", `/hulls/${encodeURIComponent(id)}`),

@@ -112,11 +112,15 @@ def get_hydrostatics(hull_id: int, session: SessionDep,
                      draft_m: Annotated[float | None, Query(gt=0, allow_inf_nan=False)] = None,
                      trim_deg: TrimDeg = 0.0, KG_m: OptionalKG = None, water: Water = "sea",
                      displacement_kg: Annotated[float | None, Query(gt=0, allow_inf_nan=False)] = None,
-                     LCG_m: OptionalFloat = None) -> dict:
+                     LCG_m: OptionalFloat = None,
+                     kxx_m: Annotated[float | None, Query(gt=0, allow_inf_nan=False,
+                                                          description="roll radius of gyration [m]")] = None) -> dict:
     """At ``draft_m`` and ``trim_deg``; or floating freely at ``displacement_kg`` with ``LCG_m``
-    (from the hull origin; omitted: even keel), draft and trim then solved."""
+    (from the hull origin; omitted: even keel), draft and trim then solved. With ``KG_m`` and
+    ``kxx_m`` also ``roll_period_dry_s``: 2 pi kxx / sqrt(g GMT), the roll period without added
+    inertia (null when GMT <= 0)."""
     return service.hydrostatics_query(session, hull_id, draft_m=draft_m, trim_deg=trim_deg, KG_m=KG_m,
-                                      water=water, displacement_kg=displacement_kg, LCG_m=LCG_m)
+                                      water=water, displacement_kg=displacement_kg, LCG_m=LCG_m, kxx_m=kxx_m)
 
 
 @router.get("/hulls/{hull_id}/hydrostatics/table")

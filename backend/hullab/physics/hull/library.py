@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 
 from ..hydrostatics import hydrostatics
+from ..roll.natural_period import dry_roll_period_s
 from .generators import box, round_bilge, v_planing, wigley, wigley1
 from .types import Hull
 
@@ -139,7 +140,7 @@ CONTAINERSHIP = dict(LBP=275.0, B=30.0, D=21.65, T_design=10.3, T_scantling=12.5
 
 def _roll_period_check(gm: float, kxx: float, published: float) -> dict:
     """Undamped roll period without added inertia, T = 2 pi kxx / sqrt(g GM), vs the published one."""
-    t0 = 2.0 * math.pi * kxx / math.sqrt(G * gm)
+    t0 = dry_roll_period_s(gm, kxx)
     k_eff = published * math.sqrt(G * gm) / (2.0 * math.pi)
     return {"GM_m": gm, "kxx_m": kxx, "period_dry_s": round(t0, 3), "period_published_s": published,
             "kxx_effective_m": round(k_eff, 3),

@@ -23,6 +23,7 @@ import { remember, recall, forget, revealErrors, jobBar, geometry } from "./comm
 import { buildDecay } from "./decay.js";
 import { buildInceStrutt } from "./ince_strutt.js";
 import { buildSgisc } from "./sgisc.js";
+import { kindSchemas } from "../../forms/schema.js";
 import { buildShip } from "./ship.js";
 import { buildSimulation } from "./simulation.js";
 import { buildSusceptibility } from "./susceptibility.js";
@@ -32,11 +33,12 @@ export const NAME = "roll";
 // ---------- the view ----------
 
 export async function render(root, params, ctx) {
-  const hull = await openHull(ctx, params.id, "Roll");
+  const [hull, schemas] = await Promise.all([openHull(ctx, params.id, "Roll"), kindSchemas()]);
   if (!hull) return null;
   const geo = geometry(hull);
   const ship = buildShip(hull, geo);
-  const shared = { hull, geo, ship, last: {} }; // last: the latest result per kind (for presets)
+  // last: the latest result per kind (for presets); schemas: each kind's params JSON Schema
+  const shared = { hull, geo, ship, schemas, last: {} };
 
   const analyses = [buildSimulation(shared), buildDecay(shared), buildInceStrutt(shared), buildSusceptibility(shared), buildSgisc(shared)];
   const route = `#/hulls/${encodeURIComponent(hull.id)}/roll`;

@@ -1,8 +1,9 @@
 // sgisc_parametric_roll: the IMO MSC.1/Circ.1627 parametric-roll criteria, levels 1 and 2.
 
-import { h, fmt, DASH, field, selectField, isNum, particulars } from "../../core/ui.js";
+import { h, fmt, DASH, isNum, particulars } from "../../core/ui.js";
+import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
 import { fnToMps } from "../../core/units.js";
-import { arr, num, inp, speedField, warningsCard, badge, isScalar, colHead, cellOf, dictTable, verdictClass, readNumsInto, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
+import { arr, num, speedField, warningsCard, badge, isScalar, colHead, cellOf, dictTable, verdictClass, readSpeedInto, rollAnalysis } from "./common.js";
 
 // ---------- IMO SGISC parametric roll ----------
 
@@ -10,14 +11,16 @@ export function buildSgisc(shared) {
   const { geo } = shared;
   const L = geo.L;
   const speed = speedField({ id: "rl-sg-speed", fieldName: "params.speed_mps", mps: isNum(L) ? fnToMps(0.2, L) : 0, L, unit: geo.model ? "mps" : "kn", hint: "service speed Vs" });
-  const bkF = field({ label: "Bilge keel area Ak (total)", unit: "m²", name: "bilge_keel_area_m2", id: "rl-sg-bk", field: "params.bilge_keel_area_m2", value: "0", min: 0, hint: "Both keels; 0 if none." });
-  const sharp = h("input", { type: "checkbox", id: "rl-sg-sharp" });
-  const sharpF = h("div", { class: "field check", "data-field": "params.sharp_bilge" }, h("label", { class: "rl-check" }, sharp, "Sharp bilge (R_PR = 1.87)"));
-  const c2F = selectField({ label: "Level 2, second check C2", name: "c2", id: "rl-sg-c2", field: "params.c2",
-    options: [["bisection", "bisection on the wave height (fast)"], ["full", "every scatter cell (minutes)"], ["skip", "skip"]], value: "bisection" });
-  const tphiF = field({ label: "Roll period Tφ (optional)", unit: "s", name: "roll_period_s", id: "rl-sg-tphi", field: "params.roll_period_s", min: 0, placeholder: "IS Code: 2CB/√GM" });
-  const lenF = field({ label: "L (optional)", unit: "m", name: "length_m", id: "rl-sg-length", field: "params.length_m", min: 0, placeholder: "L_pp of the hull" });
-  const dfullF = field({ label: "Full-load draft d_full (optional)", unit: "m", name: "full_load_draft_m", id: "rl-sg-dfull", field: "params.full_load_draft_m", min: 0, placeholder: "the loading's draft" });
+  // Every field but the speed is built from the kind's params schema (units, bounds, defaults, choices).
+  const schema = shared.schemas.sgisc_parametric_roll;
+  const bkF = schemaField(schema, "bilge_keel_area_m2", { id: "rl-sg-bk", label: "Bilge keel area Ak (total)", hint: "Both keels; 0 if none." });
+  const sharpF = schemaField(schema, "sharp_bilge", { id: "rl-sg-sharp", label: "Sharp bilge (R_PR = 1.87)" });
+  const c2F = schemaField(schema, "c2", { id: "rl-sg-c2", label: "Level 2, second check C2",
+    choices: { bisection: "bisection on the wave height (fast)", full: "every scatter cell (minutes)", skip: "skip" } });
+  const tphiF = schemaField(schema, "roll_period_s", { id: "rl-sg-tphi", label: "Roll period Tφ (optional)", placeholder: "IS Code: 2CB/√GM" });
+  const lenF = schemaField(schema, "length_m", { id: "rl-sg-length", label: "L (optional)", placeholder: "L_pp of the hull" });
+  const dfullF = schemaField(schema, "full_load_draft_m", { id: "rl-sg-dfull", label: "Full-load draft d_full (optional)", placeholder: "the loading's draft" });
+  const fields = [bkF, sharpF, c2F, tphiF, lenF, dfullF];
   const submit = h("button", { type: "submit", class: "btn primary", id: "rl-sg-submit" }, "Assess");
   const form = h("form", { class: "form compact rl-form", id: "rl-sg-form", novalidate: true },
     h("div", { class: "row four" }, speed.el, bkF, sharpF, c2F),
@@ -25,20 +28,15 @@ export function buildSgisc(shared) {
     h("div", { class: "actions" }, submit, h("span", { class: "hint" }, "Level 1 (ΔGM1/GM against R_PR); if vulnerable, Level 2: C1 over 16 wave cases and C2 by 1-DOF roll simulations in head and following seas.")),
     h("div", { class: "form-error", role: "alert", hidden: true }));
   function collect(params) {
-    params.sharp_bilge = sharp.checked;
-    params.c2 = inp(c2F).value;
     // Level 2's C2 simulates with Ikeda's damping: the ship card's bilge keels go with it.
     const dm = shared.ship.collectDamping();
     if (dm && dm.bilge_keels) params.bilge_keels = dm.bilge_keels;
-    let ok = readSpeedInto(speed, params);
-    if (!readNumsInto(params, [[bkF, "bilge_keel_area_m2", "Bilge keel area"], [tphiF, "roll_period_s", "Roll period"], [lenF, "length_m", "L"], [dfullF, "full_load_draft_m", "Full-load draft"]])) ok = false;
-    return ok;
+    const ok = readSpeedInto(speed, params);
+    return readSchemaFields(params, fields) && ok;
   }
   function fill(p) {
     if (isNum(p.speed_mps)) speed.set(p.speed_mps);
-    sharp.checked = !!p.sharp_bilge;
-    if (p.c2) inp(c2F).value = p.c2;
-    fillNums(p, [[bkF, "bilge_keel_area_m2", 0], [tphiF, "roll_period_s"], [lenF, "length_m"], [dfullF, "full_load_draft_m"]]);
+    fillSchemaFields(p, fields);
   }
   return rollAnalysis({
     shared, prefix: "rl-sg", title: "IMO SGISC parametric roll", kind: "sgisc_parametric_roll", usesDamping: false, form, submit, collect, fill, render: renderSgisc,

@@ -3,7 +3,6 @@
 import { api } from "../../core/api.js";
 import { h, clear, fmt, field, clearErrors, inputValue, isNum, formCard } from "../../core/ui.js";
 import { loadingCard } from "../../forms/loading.js";
-import { G } from "../../core/units.js";
 import { inp, r3, readNum } from "./common.js";
 
 // ---------- ship: loading and damping ----------
@@ -53,7 +52,7 @@ export function buildShip(hull, geo) {
 
   let gmTimer = null;
   let gmSeq = 0;
-  const gmState = { gm: null, omegaDry: null };
+  const gmState = { gm: null, periodDry: null };
   const syncDamping = () => {
     ikedaBox.hidden = !dIkeda.checked;
     givenBox.hidden = dIkeda.checked;
@@ -72,7 +71,8 @@ export function buildShip(hull, geo) {
     const my = ++gmSeq;
     const ld = card.values();
     const KG = ld.KG_m;
-    const q = { KG_m: isNum(KG) ? KG : null, water: card.water() };
+    const kxxNow = card.values().kxx_m;
+    const q = { KG_m: isNum(KG) ? KG : null, water: card.water(), kxx_m: isNum(kxxNow) && kxxNow > 0 ? kxxNow : null };
     if (card.byDraft()) q.draft_m = ld.draft_m;
     else {
       q.displacement_kg = isNum(ld.displacement_kg) ? ld.displacement_kg : null;
@@ -81,7 +81,7 @@ export function buildShip(hull, geo) {
     const size = q.draft_m ?? q.displacement_kg;
     if (!isNum(size) || !(size > 0) || !isNum(KG)) {
       gmState.gm = null;
-      gmState.omegaDry = null;
+      gmState.periodDry = null;
       clear(gmNote).append(h("span", { class: "muted" }, "GM appears here once the draft (or displacement) and KG are set."));
       return;
     }
@@ -90,19 +90,18 @@ export function buildShip(hull, geo) {
       if (my !== gmSeq) return;
       const hs = r && r.hydrostatics ? r.hydrostatics : r;
       const gm = isNum(hs.gmt_m) ? hs.gmt_m : isNum(hs.kmt_m) ? hs.kmt_m - KG : null;
-      const kxx = card.values().kxx_m;
       gmState.gm = gm;
-      gmState.omegaDry = isNum(gm) && gm > 0 && isNum(kxx) && kxx > 0 ? Math.sqrt(G * gm) / kxx : null;
+      gmState.periodDry = isNum(r.roll_period_dry_s) ? r.roll_period_dry_s : null; // the API's 2π·kxx/√(g·GM)
       clear(gmNote).append(h("div", {},
         h("span", {}, "GM ", h("strong", { id: "rl-gm-value" }, fmt(gm)), " m"),
         isNum(hs.kmt_m) ? h("span", { class: "muted" }, ` = KM ${fmt(hs.kmt_m)} − KG ${fmt(KG)} m`) : null,
         !card.byDraft() && isNum(hs.draft_m) ? h("span", { class: "muted" }, ` · floats at T ${fmt(hs.draft_m)} m`) : null,
-        isNum(gmState.omegaDry) ? h("div", { class: "muted" }, `Roll period without added inertia 2π·kxx/√(g·GM) = ${fmt(2 * Math.PI / gmState.omegaDry, { sig: 3 })} s (the jobs add A44)`) : null,
+        isNum(gmState.periodDry) ? h("div", { class: "muted" }, `Roll period without added inertia 2π·kxx/√(g·GM) = ${fmt(gmState.periodDry, { sig: 3 })} s (the jobs add A44)`) : null,
         isNum(gm) && gm <= 0 ? h("div", { class: "error-text" }, "GM ≤ 0: the upright ship is unstable and cannot roll about upright.") : null));
     } catch (e) {
       if (my !== gmSeq) return;
       gmState.gm = null;
-      gmState.omegaDry = null;
+      gmState.periodDry = null;
       clear(gmNote).append(h("span", { class: "muted" }, `GM: ${e.detail || e.message}`));
     }
   }
@@ -181,7 +180,7 @@ export function buildShip(hull, geo) {
     resolve,
     clearErrors: clearShipErrors,
     gm: () => gmState.gm,
-    omegaDry: () => gmState.omegaDry,
+    periodDry: () => gmState.periodDry,
     kxx: () => card.values().kxx_m,
     presetName: card.presetName,
     useDamping({ B1, B2, B3 = 0 }) {

@@ -8,12 +8,12 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from ...constants import G
 from ...errors import InputError
 from ...hull.types import Hull
 from ...loading import Loading
 from .. import sgisc_tables as tables
 from .formulas import _positive, roll_period_is_code, v_pr
+from ...roll.natural_period import dry_roll_period_s
 from .ship import Particulars, _clean, _ship_and_rpr, _gm_series, _stats
 
 
@@ -69,8 +69,8 @@ def _roll_period(p: Particulars, roll_period_s, kxx_m: float | None = None,
         _positive("roll_period_s", roll_period_s)
         return float(roll_period_s), "given"
     t = roll_period_is_code(p.breadth_m, p.draft_m, p.length_m, p.gm_m)
-    if kxx_m and warnings is not None:
-        t_dry = 2.0 * math.pi * kxx_m / math.sqrt(G * p.gm_m)
+    t_dry = dry_roll_period_s(p.gm_m, kxx_m)
+    if t_dry is not None and warnings is not None:
         if t_dry > 1.1 * t:
             warnings.append(f"T_phi from the IS Code formula is {t:.3g} s, shorter than 2 pi kxx/sqrt(g GM) = "
                             f"{t_dry:.3g} s without added inertia: give roll_period_s")
