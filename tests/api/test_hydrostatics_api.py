@@ -59,3 +59,16 @@ def test_roll_period_without_added_inertia(client_without_worker, stored_hull_id
     assert unstable["gmt_m"] < 0 and unstable["roll_period_dry_s"] is None
     bad = client_without_worker.get(f"/api/v1/hulls/{stored_hull_id}/hydrostatics", params={**q, "kxx_m": -1})
     assert bad.status_code == 422 and "kxx_m" in bad.text
+
+
+@pytest.mark.parametrize("trim", [1.5, -2.0])
+def test_lcg_for_trim_floats_the_hull_at_that_trim(client_without_worker, stored_hull_id, trim):
+    """At a draft and trim the answer names the LCG that holds the trim (G on the earth vertical
+    through B). Reference: the free-floating balance (a separate solver) given that LCG and the
+    displacement at that draft finds the same trim again, within 1e-4 deg, and the draft within 1e-6 m."""
+    url = f"/api/v1/hulls/{stored_hull_id}/hydrostatics"
+    at = client_without_worker.get(url, params={"draft_m": 0.4, "trim_deg": trim, "KG_m": 0.5}).json()
+    free = client_without_worker.get(url, params={"displacement_kg": at["displacement_kg"], "KG_m": 0.5,
+                                                  "LCG_m": at["lcg_for_trim_m"]}).json()
+    assert free["trim_deg"] == pytest.approx(trim, abs=1e-4)
+    assert free["draft_m"] == pytest.approx(0.4, abs=1e-6)

@@ -214,3 +214,10 @@ def equilibrium_hydrostatics(hull, loading):
     hs = hydrostatics(hull, cond.draft_m, cond.trim_deg, KG_m=loading.KG_fluid_m, rho=loading.rho,
                       geom=geom)
     return hs, cond
+
+
+def lcg_for_trim(lcb_m: float, kb_m: float, kg_m: float, trim_deg: float) -> float:
+    """The LCG [m, hull x] at which a hull floating upright at ``trim_deg`` (bow up +) with its
+    centre of buoyancy at (``lcb_m``, ``kb_m``) is in equilibrium: G on the earth vertical
+    through B, which in hull axes leans forward by the trim, LCG = LCB + (KG - KB) tan(trim)."""
+    return lcb_m + (kg_m - kb_m) * float(np.tan(np.radians(trim_deg)))

@@ -20,7 +20,7 @@ from hullab.db.models import HullRecord, as_utc
 from hullab.db.session import Database
 from hullab.jobs.registry import columns_to_csv
 from hullab.physics.constants import WATER_DENSITY
-from hullab.physics.equilibrium import equilibrium_hydrostatics
+from hullab.physics.equilibrium import equilibrium_hydrostatics, lcg_for_trim
 from hullab.physics.roll.natural_period import dry_roll_period_s
 from hullab.physics.errors import location_of
 from hullab.physics.hull.generators import GENERATORS, generate
@@ -155,7 +155,10 @@ def _at_draft(hull: Hull, draft_m: float, trim_deg: float, KG_m: float | None, w
         result = hydrostatics(hull, draft_m, trim_deg, KG_m=KG_m, rho=WATER_DENSITY[water])
     except ValueError as exc:
         raise _refused(exc, "draft_m") from None
-    return to_jsonable(result.to_dict())
+    out = to_jsonable(result.to_dict())
+    # the LCG that holds this trim (KG as given, blank 0, as the displacement query takes it)
+    out["lcg_for_trim_m"] = lcg_for_trim(result.lcb_m, result.kb_m, KG_m or 0.0, trim_deg)
+    return out
 
 
 def hydrostatics_query(session: Session, hull_id: int, *, draft_m: float | None, trim_deg: float,

@@ -9,6 +9,10 @@ export const KNOT = 1852 / 3600; // m/s per knot
 export const fnToMps = (fn, L) => fn * Math.sqrt(G * L);
 export const mpsToFn = (v, L) => v / Math.sqrt(G * L);
 
+/** The frequency scale sqrt(g / L) [rad/s] of a hull of length L: omega sqrt(L/g) is the
+ * non-dimensional frequency the RAO defaults are set in. */
+export const lengthFrequency = (L) => Math.sqrt(G / L);
+
 /** Deep-water regular wave: length [m] of a frequency [rad/s], lambda = 2 pi g / omega^2, and back
  * (a unit change between the two ways the forms let a frequency be typed). */
 export const waveLength = (omega) => (2 * Math.PI * G) / (omega * omega);

@@ -237,12 +237,10 @@ function buildHydroCard(hull, T0, draftNote, onWaterline) {
     if (!last) return;
     if (byDisp()) {
       if (isNum(last.displacement_kg)) inp(dispF).value = inputValue(last.displacement_kg / dispScale);
-      // Trimmed, G sits on the earth vertical through B: LCG = LCB + (KG − KB)·tan(trim), with
-      // KG as the API takes it (blank: 0). Level keel needs no LCG.
+      // Trimmed, the API's LCG that holds the trim (G on the earth vertical through B); level keel needs none.
       const t = last.trim_deg;
-      const trimmed = isNum(t) && Math.abs(t) >= TRIM_EPS_DEG && isNum(last.lcb_m) && isNum(last.kb_m);
-      const kg = isNum(last.KG_m) ? last.KG_m : 0;
-      inp(lcgF).value = trimmed ? inputValue(last.lcb_m + (kg - last.kb_m) * Math.tan((t * Math.PI) / 180)) : "";
+      const trimmed = isNum(t) && Math.abs(t) >= TRIM_EPS_DEG && isNum(last.lcg_for_trim_m);
+      inp(lcgF).value = trimmed ? inputValue(last.lcg_for_trim_m) : "";
     } else {
       if (isNum(last.draft_m)) inp(draftF).value = inputValue(last.draft_m);
       if (isNum(last.trim_deg)) inp(trimF).value = inputValue(Math.abs(last.trim_deg) < 1e-9 ? 0 : last.trim_deg);

@@ -3,12 +3,12 @@
 
 import { h, fmt, field, selectField, clearErrors, numVal, inputValue, isNum, busyOf, addRemovableRow, fieldErrors } from "../../core/ui.js";
 import { loadingCard } from "../../forms/loading.js";
-import { fnToMps, mpsToFn, waveLength, waveOmega, G, KNOT } from "../../core/units.js";
+import { fnToMps, mpsToFn, waveLength, waveOmega, lengthFrequency, KNOT } from "../../core/units.js";
 import { MAX_SPEEDS, MAX_OMEGAS, MAX_POINTS, MAX_GRID, HEADINGS, SEA_PRESETS, SPECTRA, SPEED_UNITS, inp, r3, parseList, num } from "./common.js";
 
 export function buildForm(hull, geo) {
   const { L, B, D } = geo;
-  const wn = isNum(L) && L > 0 ? Math.sqrt(G / L) : 1;
+  const wn = isNum(L) && L > 0 ? lengthFrequency(L) : 1;
 
   // --- mode: RAOs or MSI
   const modeRao = h("button", { type: "button", class: "active", id: "sk-mode-rao", "aria-pressed": "true" }, "Motion RAOs");
