@@ -63,3 +63,21 @@ def test_decay_table_measured_beside_model():
     np.testing.assert_allclose(model_periods, 2 * math.pi / wd, rtol=0.01)
     assert float(np.median(table["measured"]["period_s"])) == pytest.approx(2 * math.pi / wd, rel=0.01)
     assert len(table["measured"]["mean_amplitude_deg"]) == len(table["measured"]["decrement_deg"])
+
+
+def test_fit_curve_gives_back_the_damping_ratio_of_a_linear_decay():
+    """x = 10 e^(-s t) cos(w_d t): a linear oscillator's decay, zeta = s / sqrt(s^2 + w_d^2)
+    exactly (the log decrement of a half cycle is pi zeta / sqrt(1 - zeta^2)). The fitted law's
+    curve (DecayAnalysis.fit_curve, what the dashboard plots) must give that zeta at every mean
+    amplitude it spans, within 1e-3 relative, and its decrement must match the measured ones
+    within 1 % of the largest; at zero amplitude the ratio is undefined (NaN, not a number)."""
+    s, wd = 0.02, 0.6
+    t = np.linspace(0.0, 200.0, 40001)
+    d = decay_analysis(t, 10.0 * np.exp(-s * t) * np.cos(wd * t))
+    fit = d.fit_curve()
+    zeta = s / math.hypot(s, wd)
+    assert math.isnan(fit["zeta"][0])
+    assert np.allclose(fit["zeta"][1:], zeta, rtol=1e-3)
+    measured = np.interp(d.mean_amplitude_deg, fit["mean_amplitude_deg"], fit["decrement_deg"])
+    assert np.max(np.abs(measured - d.decrement_deg)) < 0.01 * np.max(d.decrement_deg)
+    assert fit["mean_amplitude_deg"][-1] == pytest.approx(1.05 * np.max(d.mean_amplitude_deg), rel=1e-12)

@@ -157,7 +157,23 @@ class DecayAnalysis:
         return {"peak_time_s": arr(self.peak_time_s), "peak_deg": arr(self.peak_deg), "period_s": self.period_s,
                 "mean_amplitude_deg": arr(self.mean_amplitude_deg), "decrement_deg": arr(self.decrement_deg),
                 "zeta": arr(self.zeta), "decay_a": self.a, "decay_b_per_rad": self.b,
+                "fit": {k: arr(v) for k, v in self.fit_curve().items()},
                 "B1_Nms_per_rad": self.B1, "B2_Nms2_per_rad2": self.B2, "warnings": list(self.warnings)}
+
+    def fit_curve(self, n: int = 61) -> dict[str, np.ndarray]:
+        """The fitted law d = a phi_m + b phi_m^2 on ``n`` mean amplitudes from 0 to 1.05 x the
+        largest measured one, with the damping ratio of each half cycle it implies (the two
+        extremes phi_m +- d/2, delta = ln of their ratio, zeta = delta / sqrt(pi^2 + delta^2);
+        NaN where the decrement reaches the amplitude). Empty without a fit."""
+        if not (self.mean_amplitude_deg.size and math.isfinite(self.a) and math.isfinite(self.b)):
+            return {"mean_amplitude_deg": np.zeros(0), "decrement_deg": np.zeros(0), "zeta": np.zeros(0)}
+        phi = np.linspace(0.0, 1.05 * float(np.max(self.mean_amplitude_deg)), n)
+        pm = np.radians(phi)
+        dec = np.degrees(self.a * pm + self.b * pm**2)
+        hi, lo = phi + dec / 2, phi - dec / 2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            delta = np.where((hi > 0) & (lo > 0), np.log(hi / lo), np.nan)
+        return {"mean_amplitude_deg": phi, "decrement_deg": dec, "zeta": delta / np.sqrt(np.pi**2 + delta**2)}
 
 
 def decay_analysis(t, roll_deg, inertia_kgm2: float | None = None, min_peak_deg: float = 0.05,
