@@ -19,7 +19,8 @@ Checks, with their reference and tolerance:
 * roll decay (15°, calm water, zero speed): the table's period is the job's ``decay.period_s``
   formatted to 4 significant digits, and lies within 10 % of the linear period
   2π√((I44 + A44)/(W GM)) (the nonlinear GZ lengthens the period at 15°); the plotted extremes
-  are the job's ``peak_time_s``/``peak_deg`` exactly;
+  are the job's ``peak_time_s``/``peak_deg`` exactly, and the decrement plot's fit line is the
+  job's ``decay.fit`` curve exactly (the dashboard computes no damping ratio itself);
 * Ince-Strutt (61 × 31 grid, ζ = 0.05, the ship on the simulation's wave): the heat map has
   the result's n_eps × n_delta cells and its values are the job's ``unstable`` exactly; at
   ε = 0 every cell is stable (no parametric excitation) and the cell nearest δ = 1/4 at the
@@ -158,6 +159,8 @@ def test_roll_view_simulation_decay_chart_map(page, base_url):
     peaks = trace(page, "rl-decay-plot", "extremes")
     assert peaks["x"] == d["peak_time_s"] and peaks["y"] == d["peak_deg"]
     page.wait_for_selector('#rl-decay-zeta-plot[data-ready="1"]')
+    fit_line = trace(page, "rl-decay-zeta-plot", "fit d = aφm + bφm²")  # the API's curve of the fitted law, exactly
+    assert fit_line["x"] == d["fit"]["mean_amplitude_deg"] and len(fit_line["x"]) > 10
 
     # ---- Ince-Strutt chart with the ship on the simulation card's wave.
     page.select_option("#rl-is-damping", "zeta")
@@ -296,4 +299,118 @@ def test_sgisc_form_is_built_from_the_params_schema(page, base_url):
     assert page.get_attribute("#rl-sg-tphi", "aria-invalid") == "true"
     page.wait_for_timeout(300)
     assert len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"]) == jobs_before
+    assert_no_js_errors(page)
+
+
+def _js_num(v) -> str:
+    """A JSON number as the page prints it (JavaScript's String(n)): 1 -> "1", 0.5 -> "0.5"."""
+    return str(int(v)) if float(v).is_integer() else repr(float(v))
+
+
+def _num(prop: dict) -> dict:
+    """The number branch of an optional property (anyOf [number, null]), else the property."""
+    return next((s for s in prop.get("anyOf", []) if s.get("type") != "null"), prop)
+
+
+def test_roll_forms_are_built_from_the_params_schema(page, base_url):
+    """The simulation, decay, Ince-Strutt and susceptibility cards' scalar fields come from GET
+    /api/v1/kinds (each kind's pydantic contract), not from numbers written in the views, compared
+    exactly: the model and wave-axis choices are the schema's enum in its order with its default
+    selected; each checked input's min/max are the schema's minimum/maximum (an exclusive minimum
+    as min); the value shown is the schema's default where the view keeps it; a nested wave field
+    (``wave.gamma``, ``wave.seed``) takes the bounds of ``$defs/WaveSpec`` reached through
+    ``properties.wave.$ref``. A value the schema refuses is stopped at its field with the field's
+    label and the bound (one per card; a regular/JONSWAP wave's own required value is "required"),
+    and no job is submitted."""
+    kinds = httpx.get(f"{base_url}/api/v1/kinds", timeout=30).json()["kinds"]
+    schemas = {k["name"]: k["params_schema"] for k in kinds}
+    sim, dec = schemas["roll_simulation"], schemas["roll_decay"]
+    ist, sm = schemas["ince_strutt"]["properties"], schemas["susceptibility_map"]["properties"]
+    wave = sim["$defs"][sim["properties"]["wave"]["$ref"].rsplit("/", 1)[-1]]["properties"]
+    sim, dec = sim["properties"], dec["properties"]
+    hull = demo_hull(base_url, NAME)
+    page.goto(f"/#/hulls/{hull['id']}/roll")
+    for form in ("rl-sim-form", "rl-decay-form", "rl-is-form", "rl-sm-form"):
+        page.wait_for_selector(f"#{form}")
+
+    def options(sel):
+        return page.eval_on_selector_all(f"{sel} option", "els => els.map(e => e.value)")
+
+    def bounds(sel):
+        return [float(page.get_attribute(sel, a)) for a in ("min", "max")]
+
+    # ---- the contract's choices, bounds and defaults
+    choices = (("#rl-sim-model", sim["model"]), ("#rl-decay-model", dec["model"]), ("#rl-sm-xaxis", sm["x_axis"]))
+    for sel, prop in choices:
+        assert options(sel) == prop["enum"]
+        assert page.input_value(sel) == prop["default"]
+    assert page.is_hidden("#rl-sim-radiation")
+    assert options("#rl-sim-radiation") == sim["radiation"]["enum"]
+    assert bounds("#rl-sim-heading") == [sim["heading_deg"]["minimum"], sim["heading_deg"]["maximum"]]
+    assert bounds("#rl-sim-phi0") == [sim["initial_roll_deg"]["minimum"], sim["initial_roll_deg"]["maximum"]]
+    assert float(page.input_value("#rl-sim-phi0")) == sim["initial_roll_deg"]["default"]
+    assert bounds("#rl-sim-dt") == [sim["dt_s"]["exclusiveMinimum"], sim["dt_s"]["maximum"]]
+    assert bounds("#rl-sim-gamma") == [wave["gamma"]["minimum"], wave["gamma"]["maximum"]]
+    assert float(page.input_value("#rl-sim-gamma")) == wave["gamma"]["default"]
+    assert float(page.get_attribute("#rl-sim-seed", "min")) == wave["seed"]["minimum"]
+    assert page.get_attribute("#rl-sim-seed", "step") == "1"
+    assert int(page.input_value("#rl-sim-seed")) == wave["seed"]["default"]
+    assert float(page.get_attribute("#rl-sim-wave-len", "min")) == _num(wave["length_m"])["exclusiveMinimum"]
+    assert bounds("#rl-decay-phi0") == [dec["initial_roll_deg"]["minimum"], dec["initial_roll_deg"]["maximum"]]
+    assert float(page.input_value("#rl-decay-phi0")) == dec["initial_roll_deg"]["default"]
+    dur = _num(dec["duration_s"])
+    assert bounds("#rl-decay-duration") == [dur["exclusiveMinimum"], dur["maximum"]]
+    assert page.input_value("#rl-decay-duration") == ""  # optional: the job's 15 Tφ
+    assert page.get_attribute("#rl-decay-duration", "placeholder") == "15 Tφ"
+    for sel, key in (("#rl-is-nd", "n_delta"), ("#rl-is-ne", "n_eps"), ("#rl-is-dmin", "delta_min")):
+        assert bounds(sel) == [ist[key]["minimum"], ist[key]["maximum"]]
+        assert float(page.input_value(sel)) == ist[key]["default"]
+    assert bounds("#rl-is-dmax") == [ist["delta_max"]["exclusiveMinimum"], ist["delta_max"]["maximum"]]
+    assert bounds("#rl-is-zeta") == [_num(ist["zeta"])["minimum"], _num(ist["zeta"])["maximum"]]
+    assert page.get_attribute("#rl-is-nd", "step") == "1"
+    assert bounds("#rl-sm-heel-step") == [sm["heel_step_deg"]["minimum"], sm["heel_step_deg"]["maximum"]]
+    assert float(page.input_value("#rl-sm-heel-step")) == sm["heel_step_deg"]["default"]
+    assert bounds("#rl-sm-phi0") == [sm["initial_roll_deg"]["exclusiveMinimum"], sm["initial_roll_deg"]["maximum"]]
+    assert bounds("#rl-sm-heading") == [sm["heading_deg"]["minimum"], sm["heading_deg"]["maximum"]]
+
+    # ---- values the schema refuses: stopped at their fields, no job sent
+    jobs_before = len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"])
+
+    def refused(form, field, label, why, sel):
+        err = page.locator(f"#{form} [data-field='{field}'] .field-error")
+        err.wait_for()
+        text = err.inner_text()
+        assert label in text and why in text, text
+        assert page.get_attribute(sel, "aria-invalid") == "true"
+
+    page.select_option("#rl-sim-wave-type", "jonswap")
+    page.fill("#rl-sim-gamma", "0.5")
+    page.fill("#rl-sim-hs", "")
+    page.fill("#rl-sim-duration", "0")
+    page.click("#rl-sim-submit")
+    lo = _js_num(wave["gamma"]["minimum"])
+    refused("rl-sim-form", "params.wave.gamma", "γ peak enhancement", f"≥ {lo}", "#rl-sim-gamma")
+    refused("rl-sim-form", "params.wave.Hs_m", "Hs significant height", "required", "#rl-sim-hs")
+    lo = _js_num(sim["duration_s"]["exclusiveMinimum"])
+    refused("rl-sim-form", "params.duration_s", "Duration", f"> {lo} s", "#rl-sim-duration")
+
+    page.fill("#rl-decay-phi0", "0.1")
+    page.click("#rl-decay-submit")
+    lo = _js_num(dec["initial_roll_deg"]["minimum"])
+    refused("rl-decay-form", "params.initial_roll_deg", "Initial heel", f"≥ {lo} deg", "#rl-decay-phi0")
+
+    page.fill("#rl-is-nd", str(ist["n_delta"]["maximum"] + 1))
+    page.click("#rl-is-submit")
+    hi = _js_num(ist["n_delta"]["maximum"])
+    refused("rl-is-form", "params.n_delta", "δ points", f"≤ {hi}", "#rl-is-nd")
+
+    page.fill("#rl-sm-heel-step", "6")
+    page.click("#rl-sm-submit")
+    hi = _js_num(sm["heel_step_deg"]["maximum"])
+    refused("rl-sm-form", "params.heel_step_deg", "Heel step of the GZ tables", f"≤ {hi} deg", "#rl-sm-heel-step")
+
+    page.wait_for_timeout(300)
+    assert len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"]) == jobs_before
+    for p in ("rl-sim", "rl-decay", "rl-is", "rl-sm"):
+        assert page.is_hidden(f"#{p}-progress")
     assert_no_js_errors(page)

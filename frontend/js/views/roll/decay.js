@@ -1,21 +1,24 @@
 // roll_decay: the form, and the result (peaks, period, fitted B1/B2, zeta against amplitude).
 
-import { h, fmt, field, selectField, isNum } from "../../core/ui.js";
+import { h, fmt, isNum } from "../../core/ui.js";
+import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, tracesCsv } from "../../core/plots.js";
 import { KNOT } from "../../core/units.js";
-import { RAD, arr, inp, speedField, warningsCard, qtyTable, summaryBox, modelInfo, readNumsInto, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
+import { arr, speedField, warningsCard, qtyTable, summaryBox, modelInfo, readSpeedInto, rollAnalysis } from "./common.js";
 
 // ---------- roll decay ----------
 
 export function buildDecay(shared) {
   const { geo } = shared;
   const L = geo.L;
-  const modelF = selectField({ label: "Model", name: "model", id: "rl-decay-model", field: "params.model",
-    options: [["1dof", "1-DOF roll"], ["3dof", "3-DOF heave–roll–pitch"]], value: "1dof" });
   const speed = speedField({ id: "rl-decay-speed", fieldName: "params.speed_mps", mps: 0, L, unit: geo.model ? "mps" : "kn" });
-  const phi0F = field({ label: "Initial heel φ₀", unit: "deg", name: "initial_roll_deg", id: "rl-decay-phi0", field: "params.initial_roll_deg", value: "15", min: 0.5, max: 60 });
-  const durF = field({ label: "Duration (optional)", unit: "s", name: "duration_s", id: "rl-decay-duration", field: "params.duration_s", min: 0, placeholder: "15 Tφ" });
-  const dtF = field({ label: "Time step (optional)", unit: "s", name: "dt_s", id: "rl-decay-dt", field: "params.dt_s", min: 0, placeholder: "Tφ/100" });
+  // Every field but the speed (kn/m·s toggle) is built from the kind's params schema (units, bounds, defaults, choices).
+  const schema = shared.schemas.roll_decay;
+  const modelF = schemaField(schema, "model", { id: "rl-decay-model", label: "Model", choices: { "1dof": "1-DOF roll", "3dof": "3-DOF heave–roll–pitch" } });
+  const phi0F = schemaField(schema, "initial_roll_deg", { id: "rl-decay-phi0", label: "Initial heel φ₀" });
+  const durF = schemaField(schema, "duration_s", { id: "rl-decay-duration", label: "Duration (optional)", placeholder: "15 Tφ" });
+  const dtF = schemaField(schema, "dt_s", { id: "rl-decay-dt", label: "Time step (optional)", placeholder: "Tφ/100" });
+  const fields = [modelF, phi0F, durF, dtF];
   const submit = h("button", { type: "submit", class: "btn primary", id: "rl-decay-submit" }, "Run roll decay");
   const form = h("form", { class: "form compact rl-form", id: "rl-decay-form", novalidate: true },
     h("div", { class: "row five" }, modelF, speed.el, phi0F, durF, dtF),
@@ -23,30 +26,18 @@ export function buildDecay(shared) {
     h("div", { class: "form-error", role: "alert", hidden: true }));
 
   function collect(params) {
-    params.model = inp(modelF).value;
-    let ok = readSpeedInto(speed, params);
-    if (!readNumsInto(params, [[phi0F, "initial_roll_deg", "Initial heel"], [durF, "duration_s", "Duration"], [dtF, "dt_s", "Time step"]])) ok = false;
-    return ok;
+    const ok = readSpeedInto(speed, params);
+    return readSchemaFields(params, fields) && ok;
   }
   function fill(p) {
-    if (p.model) inp(modelF).value = p.model;
     speed.set(isNum(p.speed_mps) ? p.speed_mps : 0);
-    fillNums(p, [[phi0F, "initial_roll_deg", 15], [durF, "duration_s"], [dtF, "dt_s"]]);
+    fillSchemaFields(p, fields);
   }
   return rollAnalysis({
     shared, prefix: "rl-decay", title: "Roll decay", kind: "roll_decay", usesDamping: true, form, submit, collect, fill, render: renderDecay,
     sub: "Free roll decay from an initial heel: the peaks, the period against the linear formula, the fitted damping B1, B2 and the damping ratio against the amplitude.",
     empty: ["No roll decay yet", "Press “Run roll decay”: the ship is released from the initial heel in calm water at the given speed."],
   });
-}
-
-/** ζ of a half cycle from (mean amplitude, decrement): δ = ln(φn/φn+1), ζ = δ/√(π² + δ²). */
-function zetaOf(phiM, dec) {
-  const a = phiM + dec / 2;
-  const b = phiM - dec / 2;
-  if (!(a > 0 && b > 0)) return null;
-  const d = Math.log(a / b);
-  return d / Math.sqrt(Math.PI * Math.PI + d * d);
 }
 
 function renderDecay(res, job, shared) {
@@ -132,19 +123,14 @@ function drawDecayZeta(card, d, mode) {
   const phi = arr(d.mean_amplitude_deg);
   const dec = arr(d.decrement_deg);
   const zeta = arr(d.zeta);
-  const a = d.decay_a;
-  const b = d.decay_b_per_rad;
   const traces = [{
     x: phi, y: mode === "zeta" ? zeta : dec, type: "scatter", mode: "markers", name: mode === "zeta" ? "ζ per half cycle" : "d per half cycle",
     marker: { color: COLORS.main, size: 8 }, hovertemplate: mode === "zeta" ? "φm = %{x:.3f}°<br>ζ = %{y:.4f}<extra></extra>" : "φm = %{x:.3f}°<br>d = %{y:.4f}°<extra></extra>",
   }];
-  if (isNum(a) && isNum(b) && phi.length) {
-    const hi = Math.max(...phi.filter(isNum)) * 1.05;
-    const xs = [];
-    for (let i = 0; i <= 60; i++) xs.push((hi * i) / 60);
-    const decFit = xs.map((x) => (a * (x / RAD) + b * (x / RAD) ** 2) * RAD);
+  const fit = d.fit || {};
+  if (arr(fit.mean_amplitude_deg).length) { // the API's curve of the fitted law, with the ζ it implies
     traces.push({
-      x: xs, y: mode === "zeta" ? xs.map((x, i) => zetaOf(x, decFit[i])) : decFit, type: "scatter", mode: "lines", name: "fit d = aφm + bφm²",
+      x: arr(fit.mean_amplitude_deg), y: arr(mode === "zeta" ? fit.zeta : fit.decrement_deg), type: "scatter", mode: "lines", name: "fit d = aφm + bφm²",
       line: { color: COLORS.aft, width: 1.8, dash: "dash" }, hovertemplate: mode === "zeta" ? "fit<br>φm = %{x:.3f}°<br>ζ = %{y:.4f}<extra></extra>" : "fit<br>φm = %{x:.3f}°<br>d = %{y:.4f}°<extra></extra>",
     });
   }

@@ -1,6 +1,7 @@
 // ince_strutt: the damped Mathieu chart with the ship's operating point.
 
 import { h, fmt, field, selectField, markField, numVal, inputValue, isNum } from "../../core/ui.js";
+import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { arr, inp, r3, speedField, warningsCard, qtyTable, rollCase, badge, numValOf, readNumsInto, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
 
@@ -11,13 +12,21 @@ export function buildInceStrutt(shared) {
   const L = geo.L;
   const dampF = selectField({ label: "Chart damping", name: "is_damping", id: "rl-is-damping", field: "params.zeta|params.c",
     options: [["ship", "the ship's ζ (from its damping)"], ["zeta", "given ζ: c = 2ζ√δ"], ["c", "given c (constant)"], ["none", "undamped"]], value: "ship" });
-  const zetaF = field({ label: "ζ", name: "zeta", id: "rl-is-zeta", field: "params.zeta", value: "0.05", min: 0, max: 0.5 });
-  const cF = field({ label: "c", name: "c", id: "rl-is-c", field: "params.c", value: "0.1", min: 0, max: 2 });
-  const dminF = field({ label: "δ from", name: "delta_min", id: "rl-is-dmin", field: "params.delta_min", value: "0", min: -0.5, max: 5 });
-  const dmaxF = field({ label: "δ to", name: "delta_max", id: "rl-is-dmax", field: "params.delta_max", value: "1.5", min: 0, max: 6 });
-  const emaxF = field({ label: "ε to", name: "eps_max", id: "rl-is-emax", field: "params.eps_max", value: "1", min: 0, max: 3 });
-  const ndF = field({ label: "δ points", name: "n_delta", id: "rl-is-nd", field: "params.n_delta", value: "121", min: 5, max: 400, step: "1" });
-  const neF = field({ label: "ε points", name: "n_eps", id: "rl-is-ne", field: "params.n_eps", value: "61", min: 3, max: 200, step: "1" });
+  // ζ, c and the grid are built from the kind's params schema (bounds, defaults); the damping
+  // choice (it maps onto zeta|c) and the ship (params.ship, nested, copied from the simulation card) are the view's.
+  const schema = shared.schemas.ince_strutt;
+  const zetaF = schemaField(schema, "zeta", { id: "rl-is-zeta", label: "ζ" });
+  const cF = schemaField(schema, "c", { id: "rl-is-c", label: "c" });
+  // The schema's default for both is null ("the ship's ζ" / no c, the "Chart damping" choice):
+  // the values a "given ζ" or "given c" starts from are the view's.
+  inp(zetaF).value = "0.05";
+  inp(cF).value = "0.1";
+  const dminF = schemaField(schema, "delta_min", { id: "rl-is-dmin", label: "δ from" });
+  const dmaxF = schemaField(schema, "delta_max", { id: "rl-is-dmax", label: "δ to" });
+  const emaxF = schemaField(schema, "eps_max", { id: "rl-is-emax", label: "ε to" });
+  const ndF = schemaField(schema, "n_delta", { id: "rl-is-nd", label: "δ points" });
+  const neF = schemaField(schema, "n_eps", { id: "rl-is-ne", label: "ε points" });
+  const grid = [dminF, dmaxF, emaxF, ndF, neF];
   const gridHint = h("div", { class: "hint rl-wide", id: "rl-is-grid-hint" });
   const shipOn = h("input", { type: "checkbox", id: "rl-is-ship-on", checked: true });
   const speed = speedField({ id: "rl-is-speed", fieldName: "params.ship.speed_mps", mps: 0, L, unit: geo.model ? "mps" : "kn" });
@@ -98,10 +107,8 @@ export function buildInceStrutt(shared) {
   function collect(params) {
     let ok = true;
     const m = inp(dampF).value;
-    const grid = [[dminF, "delta_min", "δ from"], [dmaxF, "delta_max", "δ to"], [emaxF, "eps_max", "ε to"], [ndF, "n_delta", "δ points"], [neF, "n_eps", "ε points"]];
-    if (m === "zeta") grid.push([zetaF, "zeta", "ζ"]);
-    if (m === "c") grid.push([cF, "c", "c"]);
-    if (!readNumsInto(params, grid)) ok = false;
+    // only the damping field the choice shows is read
+    if (!readSchemaFields(params, [...grid, ...(m === "zeta" ? [zetaF] : m === "c" ? [cF] : [])])) ok = false;
     if (m === "none") params.zeta = 0;
     if (shipOn.checked && inp(srcF).value === "sim") {
       if (simWave().type !== "regular") {
@@ -127,7 +134,7 @@ export function buildInceStrutt(shared) {
     inp(dampF).value = p.c === 0 && p.ship ? "none" : isNum(p.c) ? "c" : isNum(p.zeta) && p.zeta > 0 ? "zeta" : p.ship ? "ship" : "none";
     if (isNum(p.c)) inp(cF).value = inputValue(p.c);
     if (isNum(p.zeta) && p.zeta > 0) inp(zetaF).value = inputValue(p.zeta);
-    fillNums(p, [[dminF, "delta_min"], [dmaxF, "delta_max"], [emaxF, "eps_max"], [ndF, "n_delta"], [neF, "n_eps"]], { keep: true });
+    fillSchemaFields(p, grid);
     shipOn.checked = !!p.ship;
     if (p.ship) {
       inp(srcF).value = "own";

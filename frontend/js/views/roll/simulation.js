@@ -1,34 +1,52 @@
 // roll_simulation: the form, and the result (time series, capsize, the Mathieu operating point).
 
 import { api } from "../../core/api.js";
-import { h, fmt, field, selectField, numVal, inputValue, isNum } from "../../core/ui.js";
+import { h, fmt, selectField, numVal, inputValue, isNum } from "../../core/ui.js";
+import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { fnToMps, waveLength, wavePeriod, KNOT } from "../../core/units.js";
-import { arr, inp, r3, speedField, warningsCard, qtyTable, AXIS, knownOmegaPhi, WAVE_TYPES, summaryBox, badge, modelInfo, modelCard, readNumsInto, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
+import { arr, inp, r3, speedField, warningsCard, qtyTable, AXIS, knownOmegaPhi, WAVE_TYPES, summaryBox, badge, modelInfo, modelCard, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
 
 export function buildSimulation(shared) {
   const { geo } = shared;
   const L = geo.L;
   const tScale = isNum(L) && L > 0 ? Math.sqrt(L / 275) : 1; // Froude scaling from the seed 001 ship
-  const modelF = selectField({ label: "Model", name: "model", id: "rl-sim-model", field: "params.model",
-    options: [["1dof", "1-DOF roll (GZ on the wave)"], ["3dof", "3-DOF heave–roll–pitch"]], value: "1dof" });
+  // Every field but the speed (kn/m·s toggle) and the sea's type (it shows one wave block or the
+  // other) is built from the kind's params schema, the wave's through $defs/WaveSpec (units,
+  // bounds, defaults, choices). The wave's heights, lengths and periods are nullable there but
+  // required for their type (WaveSpec's own rule): "required" says so at the field.
+  const schema = shared.schemas.roll_simulation;
+  const modelF = schemaField(schema, "model", { id: "rl-sim-model", label: "Model", choices: { "1dof": "1-DOF roll (GZ on the wave)", "3dof": "3-DOF heave–roll–pitch" } });
   const speed = speedField({ id: "rl-sim-speed", fieldName: "params.speed_mps", mps: 0, L, unit: geo.model ? "mps" : "kn" });
-  const headingF = field({ label: "Wave heading β", unit: "deg", name: "heading_deg", id: "rl-sim-heading", field: "params.heading_deg", value: "180", min: -360, max: 360, hint: "180 head, 90 beam (from starboard), 0 following" });
+  const headingF = schemaField(schema, "heading_deg", { id: "rl-sim-heading", label: "Wave heading β", hint: "180 head, 90 beam (from starboard), 0 following" });
   const waveTypeF = selectField({ label: "Sea", name: "wave_type", id: "rl-sim-wave-type", field: "params.wave.type|params.wave", options: WAVE_TYPES, value: "regular" });
-  const hF = field({ label: "Wave height H", unit: "m", name: "height_m", id: "rl-sim-wave-h", field: "params.wave.height_m", min: 0, value: isNum(L) ? inputValue(r3(0.0239 * L)) : "" });
-  const lamF = field({ label: "Wave length λ", unit: "m", name: "length_m", id: "rl-sim-wave-len", field: "params.wave.length_m", min: 0, value: isNum(L) ? inputValue(r3(L)) : "" });
+  const hF = schemaField(schema, "wave.height_m", { id: "rl-sim-wave-h", label: "Wave height H", required: true });
+  const lamF = schemaField(schema, "wave.length_m", { id: "rl-sim-wave-len", label: "Wave length λ", required: true });
   const waveHint = h("div", { class: "hint rl-wide", id: "rl-sim-wave-hint" });
-  const hsF = field({ label: "Hs significant height", unit: "m", name: "Hs_m", id: "rl-sim-hs", field: "params.wave.Hs_m", min: 0, value: isNum(L) ? inputValue(r3(0.034 * L)) : "" });
-  const tpF = field({ label: "Tp peak period", unit: "s", name: "Tp_s", id: "rl-sim-tp", field: "params.wave.Tp_s", min: 0, value: isNum(L) ? inputValue(r3(wavePeriod(L))) : "" });
-  const gammaF = field({ label: "γ peak enhancement", name: "gamma", id: "rl-sim-gamma", field: "params.wave.gamma", value: "3.3", min: 1, max: 10 });
-  const seedF = field({ label: "Random seed", name: "seed", id: "rl-sim-seed", field: "params.wave.seed", value: "0", min: 0, step: "1", hint: "Same seed, same sea." });
+  const hsF = schemaField(schema, "wave.Hs_m", { id: "rl-sim-hs", label: "Hs significant height", required: true });
+  const tpF = schemaField(schema, "wave.Tp_s", { id: "rl-sim-tp", label: "Tp peak period", required: true });
+  const gammaF = schemaField(schema, "wave.gamma", { id: "rl-sim-gamma", label: "γ peak enhancement" });
+  const seedF = schemaField(schema, "wave.seed", { id: "rl-sim-seed", label: "Random seed", hint: "Same seed, same sea." });
+  // The schema's wave heights, lengths and periods default to null: the view starts from a wave
+  // scaled to the hull (seed 001's H = 0.0239 L on λ = L; Hs = 0.034 L with Tp of λ = L).
+  if (isNum(L)) {
+    inp(hF).value = inputValue(r3(0.0239 * L));
+    inp(lamF).value = inputValue(r3(L));
+    inp(hsF).value = inputValue(r3(0.034 * L));
+    inp(tpF).value = inputValue(r3(wavePeriod(L)));
+  }
   const regularBox = h("div", { class: "row three rl-wave-regular" }, hF, lamF, h("div", {}));
   const jonswapBox = h("div", { class: "row four rl-wave-jonswap", hidden: true }, hsF, tpF, gammaF, seedF);
-  const durF = field({ label: "Duration", unit: "s", name: "duration_s", id: "rl-sim-duration", field: "params.duration_s", value: inputValue(r3(600 * tScale)), min: 0 });
-  const dtF = field({ label: "Time step dt", unit: "s", name: "dt_s", id: "rl-sim-dt", field: "params.dt_s", value: inputValue(r3(0.1 * tScale)), min: 0, hint: "RK4; at most Tφ/10." });
-  const phi0F = field({ label: "Initial roll φ₀", unit: "deg", name: "initial_roll_deg", id: "rl-sim-phi0", field: "params.initial_roll_deg", value: "1", min: -60, max: 60, hint: "Starboard down +; seeds the instability." });
-  const radF = selectField({ label: "Radiation (3-DOF)", name: "radiation", id: "rl-sim-radiation", field: "params.radiation",
-    options: [["constant", "constant coefficients"], ["cummins", "Cummins (memory)"]], value: "constant" });
+  const durF = schemaField(schema, "duration_s", { id: "rl-sim-duration", label: "Duration" });
+  const dtF = schemaField(schema, "dt_s", { id: "rl-sim-dt", label: "Time step dt", hint: "RK4; at most Tφ/10." });
+  // The schema's 600 s and 0.1 s are the seed 001 ship's: the view Froude-scales them to the hull.
+  inp(durF).value = inputValue(r3(600 * tScale));
+  inp(dtF).value = inputValue(r3(0.1 * tScale));
+  const phi0F = schemaField(schema, "initial_roll_deg", { id: "rl-sim-phi0", label: "Initial roll φ₀", hint: "Starboard down +; seeds the instability." });
+  const radF = schemaField(schema, "radiation", { id: "rl-sim-radiation", label: "Radiation (3-DOF)", hint: null,
+    choices: { constant: "constant coefficients", cummins: "Cummins (memory)" } });
+  const topFields = [modelF, headingF, durF, dtF, phi0F];
+  const waveFields = { regular: [hF, lamF], jonswap: [hsF, tpF, gammaF, seedF] };
   const stepsHint = h("div", { class: "hint rl-wide", id: "rl-sim-steps" });
   const presetBtn = h("button", { type: "button", class: "btn small", id: "rl-sim-preset-seed001", title: "Regular head seas of the ship's length, met at twice the roll frequency (seed 001 Figs. 13–18)" },
     "Seed 001: parametric roll, head seas λ = L");
@@ -117,29 +135,22 @@ export function buildSimulation(shared) {
   });
 
   function collect(params) {
-    params.model = inp(modelF).value;
-    let ok = readSpeedInto(speed, params);
-    const wave = { type: inp(waveTypeF).value };
-    const fields = [[headingF, "heading_deg", "Heading", params], [durF, "duration_s", "Duration", params], [dtF, "dt_s", "Time step", params], [phi0F, "initial_roll_deg", "Initial roll", params]];
-    if (wave.type === "regular") fields.push([hF, "height_m", "Wave height", wave], [lamF, "length_m", "Wave length", wave]);
-    if (wave.type === "jonswap") fields.push([hsF, "Hs_m", "Hs", wave], [tpF, "Tp_s", "Tp", wave], [gammaF, "gamma", "γ", wave], [seedF, "seed", "Seed", wave]);
-    if (!readNumsInto(params, fields)) ok = false;
-    params.wave = wave;
-    if (params.model === "3dof") params.radiation = inp(radF).value;
-    return ok;
+    const ok = readSpeedInto(speed, params);
+    params.wave = { type: inp(waveTypeF).value };
+    // only what is shown is read: the sea's own wave block, the radiation with the 3-DOF model
+    const fields = [...topFields, ...(waveFields[params.wave.type] || []), ...(inp(modelF).value === "3dof" ? [radF] : [])];
+    return readSchemaFields(params, fields) && ok;
   }
 
   function fill(p) {
-    if (p.model) inp(modelF).value = p.model;
     speed.set(isNum(p.speed_mps) ? p.speed_mps : 0);
-    inp(headingF).value = inputValue(p.heading_deg ?? 180);
+    // what the job ran with: its value, else the schema's default
+    fillSchemaFields(p, [...topFields, radF]);
     const w = p.wave || { type: "none" };
     inp(waveTypeF).value = w.type || "none";
-    // A job leaves out what it did not set: those inputs keep their values.
+    // A job leaves out the other sea's wave: those inputs keep their values.
     fillNums(w, [[hF, "height_m"], [lamF, "length_m"], [hsF, "Hs_m"], [tpF, "Tp_s"], [gammaF, "gamma"]], { keep: true });
     if (isNum(w.seed)) inp(seedF).value = String(w.seed); // an integer: not rounded like the others
-    fillNums(p, [[durF, "duration_s"], [dtF, "dt_s"], [phi0F, "initial_roll_deg"]], { keep: true });
-    if (p.radiation) inp(radF).value = p.radiation;
     presetNote.textContent = "";
     sync();
   }

@@ -1,9 +1,10 @@
 // susceptibility_map: roll amplitude over speed x wave per wave height (a fanned-out job).
 
 import { h, fmt, field, selectField, markField, inputValue, isNum } from "../../core/ui.js";
+import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { fnToMps, mpsToFn, waveLength, waveOmega, KNOT } from "../../core/units.js";
-import { arr, num, inp, r3, parseList, warningsCard, readNumsInto, rollAnalysis, fillNums } from "./common.js";
+import { arr, num, inp, r3, parseList, warningsCard, rollAnalysis } from "./common.js";
 
 // ---------- susceptibility map ----------
 
@@ -13,17 +14,21 @@ export function buildSusceptibility(shared) {
   const unit0 = geo.model ? "mps" : "kn";
   const fnList = [0, 0.04, 0.08, 0.12, 0.16, 0.2];
   const speeds0 = unit0 === "kn" ? [0, 4, 8, 12, 16, 20] : fnList.map((f) => r3(fnToMps(f, L || 1)));
-  const headingF = field({ label: "Wave heading β", unit: "deg", name: "heading_deg", id: "rl-sm-heading", field: "params.heading_deg", value: "180", min: -360, max: 360, hint: "180 head, 0 following seas" });
+  // The scalars (heading, wave axis, duration, step, φ₀, heel step) are built from the kind's params
+  // schema (units, bounds, defaults, choices); the unit toggle and the three lists are the view's.
+  const schema = shared.schemas.susceptibility_map;
+  const headingF = schemaField(schema, "heading_deg", { id: "rl-sm-heading", label: "Wave heading β", hint: "180 head, 0 following seas" });
   const unitF = selectField({ label: "Speeds in", name: "speed_unit", id: "rl-sm-speed-unit", options: [["kn", "knots"], ["mps", "m/s"]], value: unit0 });
   const speedsF = field({ label: "Speeds", name: "speeds", id: "rl-sm-speeds", field: "params.speeds_mps", type: "text", value: speeds0.join(", "), inputAttrs: { autocomplete: "off", spellcheck: "false" }, hint: " " });
   const heightsF = field({ label: "Wave heights H", unit: "m", name: "heights", id: "rl-sm-heights", field: "params.heights_m", type: "text",
     value: isNum(L) ? [0.012, 0.024, 0.036].map((f) => inputValue(r3(f * L))).join(", ") : "", inputAttrs: { autocomplete: "off", spellcheck: "false" }, hint: "Crest to trough; at most 10." });
-  const xAxisF = selectField({ label: "Waves given as", name: "x_axis", id: "rl-sm-xaxis", field: "params.x_axis", options: [["lambda_over_L", "λ/L [–]"], ["omega_radps", "ω [rad/s]"]], value: "lambda_over_L" });
+  const xAxisF = schemaField(schema, "x_axis", { id: "rl-sm-xaxis", label: "Waves given as", choices: { lambda_over_L: "λ/L [–]", omega_radps: "ω [rad/s]" } });
   const xF = field({ label: "Wave lengths / frequencies", name: "x_values", id: "rl-sm-x", field: "params.x_values", type: "text", value: "0.6, 0.8, 1, 1.2, 1.4", inputAttrs: { autocomplete: "off", spellcheck: "false" }, hint: " " });
-  const durF = field({ label: "Duration (optional)", unit: "s", name: "duration_s", id: "rl-sm-duration", field: "params.duration_s", min: 0, placeholder: "40 Tφ" });
-  const dtF = field({ label: "Time step (optional)", unit: "s", name: "dt_s", id: "rl-sm-dt", field: "params.dt_s", min: 0, placeholder: "Tφ/60" });
-  const phi0F = field({ label: "Initial roll φ₀", unit: "deg", name: "initial_roll_deg", id: "rl-sm-phi0", field: "params.initial_roll_deg", value: "1", min: 0, max: 20 });
-  const stepF = field({ label: "Heel step of the GZ tables", unit: "deg", name: "heel_step_deg", id: "rl-sm-heel-step", field: "params.heel_step_deg", value: "1", min: 0.5, max: 5 });
+  const durF = schemaField(schema, "duration_s", { id: "rl-sm-duration", label: "Duration (optional)", placeholder: "40 Tφ" });
+  const dtF = schemaField(schema, "dt_s", { id: "rl-sm-dt", label: "Time step (optional)", placeholder: "Tφ/60" });
+  const phi0F = schemaField(schema, "initial_roll_deg", { id: "rl-sm-phi0", label: "Initial roll φ₀" });
+  const stepF = schemaField(schema, "heel_step_deg", { id: "rl-sm-heel-step", label: "Heel step of the GZ tables" });
+  const fields = [headingF, xAxisF, durF, dtF, phi0F, stepF];
   const countHint = h("div", { class: "hint rl-wide", id: "rl-sm-count" });
   const submit = h("button", { type: "submit", class: "btn primary", id: "rl-sm-submit" }, "Compute map");
   const form = h("form", { class: "form compact rl-form", id: "rl-sm-form", novalidate: true },
@@ -72,8 +77,7 @@ export function buildSusceptibility(shared) {
   });
 
   function collect(params) {
-    let ok = true;
-    params.x_axis = inp(xAxisF).value;
+    let ok = readSchemaFields(params, fields);
     const { s, hh, x } = lists();
     for (const [r, f, k, conv] of [[s, speedsF, "speeds_mps", (v) => Number(toMps(v).toPrecision(10))], [hh, heightsF, "heights_m", (v) => v], [x, xF, "x_values", (v) => v]]) {
       if (r.err) {
@@ -81,19 +85,15 @@ export function buildSusceptibility(shared) {
         ok = false;
       } else if (r.list.length) params[k] = r.list.map(conv);
     }
-    if (!readNumsInto(params, [[headingF, "heading_deg", "Heading"], [durF, "duration_s", "Duration"], [dtF, "dt_s", "Time step"], [phi0F, "initial_roll_deg", "Initial roll"], [stepF, "heel_step_deg", "Heel step"]])) ok = false;
     return ok;
   }
   function fill(p) {
     const u = inp(unitF).value;
     if (Array.isArray(p.speeds_mps)) inp(speedsF).value = p.speeds_mps.map((v) => inputValue(Number((v / (u === "kn" ? KNOT : 1)).toPrecision(4)))).join(", ");
     if (Array.isArray(p.heights_m)) inp(heightsF).value = p.heights_m.map(inputValue).join(", ");
-    if (p.x_axis) {
-      inp(xAxisF).value = p.x_axis;
-      lastX = p.x_axis;
-    }
+    fillSchemaFields(p, fields);
+    lastX = inp(xAxisF).value;
     if (Array.isArray(p.x_values)) inp(xF).value = p.x_values.map(inputValue).join(", ");
-    fillNums(p, [[headingF, "heading_deg", 180], [durF, "duration_s"], [dtF, "dt_s"], [phi0F, "initial_roll_deg", 1], [stepF, "heel_step_deg", 1]]);
     sync();
   }
   const a = rollAnalysis({
