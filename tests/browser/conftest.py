@@ -12,6 +12,7 @@ import os
 import shutil
 from pathlib import Path
 
+import httpx
 import pytest
 
 from tests.live_server import Server  # noqa: F401  (screenshot.py takes it from here)
@@ -91,3 +92,33 @@ def pytest_collection_modifyitems(items):
     for item in items:
         if "tests/browser" in str(item.fspath).replace(os.sep, "/"):
             item.add_marker(pytest.mark.browser)
+
+
+def field_error(page, field: str, *words: str, form: str = "") -> str:
+    """Wait for the message under the form field whose data-field is ``field`` (in the form
+    ``form``, a selector, if given), check that it holds every one of ``words``; its text."""
+    err = page.locator(f'{form} [data-field="{field}"] .field-error'.strip())
+    err.wait_for()
+    text = err.inner_text()
+    assert all(w in text for w in words), text
+    return text
+
+
+def fill_form(page, values: dict) -> None:
+    """Type each value into the input its selector names (str() of numbers)."""
+    for selector, value in values.items():
+        page.fill(selector, str(value))
+
+
+def job_count(base_url: str) -> int:
+    """How many jobs the server holds (to show that a refused form sent none)."""
+    return len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"])
+
+
+def open_from_hull_page(page, hull_id, tab: str, form: str) -> None:
+    """Open the hull's page, wait for its body plan, and follow the ``tab`` (an element id) to
+    the analysis whose form is ``form`` (an element id), as a user does."""
+    page.goto(f"/#/hulls/{hull_id}")
+    page.wait_for_selector('#bodyplan-plot[data-ready="1"]')
+    page.click(f"#{tab}")
+    page.wait_for_selector(f"#{form}")

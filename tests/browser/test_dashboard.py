@@ -18,7 +18,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from .conftest import EXAMPLES, assert_no_js_errors
+from .conftest import EXAMPLES, assert_no_js_errors, field_error, fill_form
 
 pytestmark = pytest.mark.browser
 
@@ -120,12 +120,8 @@ def test_hull_view_and_gz_job(page, base_url, tmp_path):
     page.click("#tab-gz")
     page.wait_for_selector("#gz-form")
     page.check("#gz-mode-draft")
-    page.fill("#gz-draft", str(T))
-    page.fill("#gz-kg", str(KG))
-    page.fill("#gz-lcg", "")
-    page.fill("#gz-heel-from", "0")
-    page.fill("#gz-heel-to", "60")
-    page.fill("#gz-heel-step", "2")
+    fill_form(page, {"#gz-draft": T, "#gz-kg": KG, "#gz-lcg": "", "#gz-heel-from": 0, "#gz-heel-to": 60,
+                     "#gz-heel-step": 2})
     page.click("#gz-submit")
     page.wait_for_selector("#job-progress:not([hidden])")
     page.wait_for_selector('#gz-plot[data-ready="1"]', timeout=90_000)
@@ -201,9 +197,7 @@ def test_gz_form_missing_kg_names_the_field(page, base_url, tmp_path):
     page.fill("#gz-draft", str(T))
     page.fill("#gz-kg", "")
     page.click("#gz-submit")
-    err = page.locator('#gz-form [data-field="params.loading.KG_m"] .field-error')
-    err.wait_for()
-    assert "KG_m" in err.inner_text()
+    field_error(page, "params.loading.KG_m", "KG_m", form="#gz-form")
     assert page.locator("#gz-plot").count() == 0
     assert_no_js_errors(page, allow=("status of 422",))
 

@@ -28,7 +28,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from .conftest import assert_no_js_errors
+from .conftest import open_from_hull_page, assert_no_js_errors
 
 pytestmark = pytest.mark.browser
 
@@ -64,10 +64,7 @@ def wait_plots(page, timeout: float = 120_000) -> None:
 def test_resistance_sweep_on_demo_v_hull(page, base_url):
     """Model I from the hull page's Resistance tab: plots, warnings, porpoising points, CSV."""
     hull = demo_hull(base_url, "Model I (")
-    page.goto(f"/#/hulls/{hull['id']}")
-    page.wait_for_selector('#bodyplan-plot[data-ready="1"]')
-    page.click("#tab-resistance")
-    page.wait_for_selector("#res-form")
+    open_from_hull_page(page, hull["id"], "tab-resistance", "res-form")
     # The hull's metadata loading (1.90 kg, fresh water) is prefilled; its KG is not published.
     assert page.is_checked("#res-by-disp")
     assert float(page.input_value("#res-disp")) == pytest.approx(1.90)

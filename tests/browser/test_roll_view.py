@@ -41,7 +41,7 @@ import math
 import httpx
 import pytest
 
-from .conftest import assert_no_js_errors
+from .conftest import assert_no_js_errors, field_error, fill_form, job_count, open_from_hull_page
 
 pytestmark = pytest.mark.browser
 
@@ -88,10 +88,7 @@ def head_sea_encounter(lam: float, speed: float) -> tuple[float, float, float]:
 
 def test_roll_view_simulation_decay_chart_map(page, base_url):
     hull = demo_hull(base_url, NAME)
-    page.goto(f"/#/hulls/{hull['id']}")
-    page.wait_for_selector('#bodyplan-plot[data-ready="1"]')
-    page.click("#tab-roll")
-    page.wait_for_selector("#rl-sim-form")
+    open_from_hull_page(page, hull["id"], "tab-roll", "rl-sim-form")
 
     # Ship card from the metadata loading condition "design".
     cond = hull["metadata"]["loading_conditions"][0]
@@ -123,9 +120,7 @@ def test_roll_view_simulation_decay_chart_map(page, base_url):
     assert shown == pytest.approx(u_expected, rel=1e-4)
     # A lower wave than the preset's 6.6 m, so that the 300 s record builds up without capsizing
     # (a capsize ends the record early, which the time-axis checks below would mistake).
-    page.fill("#rl-sim-wave-h", "2.0")
-    page.fill("#rl-sim-duration", "300")
-    page.fill("#rl-sim-dt", "0.2")
+    fill_form(page, {"#rl-sim-wave-h": "2.0", "#rl-sim-duration": "300", "#rl-sim-dt": "0.2"})
     page.click("#rl-sim-submit")
     page.wait_for_selector("#rl-sim-progress:not([hidden])")
     page.wait_for_selector('#rl-sim-plot[data-ready="1"]', timeout=90_000)
@@ -290,15 +285,13 @@ def test_sgisc_form_is_built_from_the_params_schema(page, base_url):
     tphi = next(s for s in schema["roll_period_s"]["anyOf"] if s.get("type") == "number")
     assert float(page.get_attribute("#rl-sg-tphi", "min")) == tphi["exclusiveMinimum"]
     assert page.is_checked("#rl-sg-sharp") is schema["sharp_bilge"]["default"]
-    jobs_before = len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"])
+    jobs_before = job_count(base_url)
     page.fill("#rl-sg-tphi", "0")
     page.click("#rl-sg-submit")
-    err = page.locator("[data-field='params.roll_period_s'] .field-error")
-    err.wait_for()
-    assert "Roll period" in err.inner_text() and "> 0" in err.inner_text()
+    field_error(page, "params.roll_period_s", "Roll period", "> 0")
     assert page.get_attribute("#rl-sg-tphi", "aria-invalid") == "true"
     page.wait_for_timeout(300)
-    assert len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"]) == jobs_before
+    assert job_count(base_url) == jobs_before
     assert_no_js_errors(page)
 
 
@@ -374,13 +367,10 @@ def test_roll_forms_are_built_from_the_params_schema(page, base_url):
     assert bounds("#rl-sm-heading") == [sm["heading_deg"]["minimum"], sm["heading_deg"]["maximum"]]
 
     # ---- values the schema refuses: stopped at their fields, no job sent
-    jobs_before = len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"])
+    jobs_before = job_count(base_url)
 
     def refused(form, field, label, why, sel):
-        err = page.locator(f"#{form} [data-field='{field}'] .field-error")
-        err.wait_for()
-        text = err.inner_text()
-        assert label in text and why in text, text
+        field_error(page, field, label, why, form=f"#{form}")
         assert page.get_attribute(sel, "aria-invalid") == "true"
 
     page.select_option("#rl-sim-wave-type", "jonswap")
@@ -394,23 +384,21 @@ def test_roll_forms_are_built_from_the_params_schema(page, base_url):
     lo = _js_num(sim["duration_s"]["exclusiveMinimum"])
     refused("rl-sim-form", "params.duration_s", "Duration", f"> {lo} s", "#rl-sim-duration")
 
-    page.fill("#rl-decay-phi0", "0.1")
-    page.click("#rl-decay-submit")
-    lo = _js_num(dec["initial_roll_deg"]["minimum"])
-    refused("rl-decay-form", "params.initial_roll_deg", "Initial heel", f"≥ {lo} deg", "#rl-decay-phi0")
-
-    page.fill("#rl-is-nd", str(ist["n_delta"]["maximum"] + 1))
-    page.click("#rl-is-submit")
-    hi = _js_num(ist["n_delta"]["maximum"])
-    refused("rl-is-form", "params.n_delta", "δ points", f"≤ {hi}", "#rl-is-nd")
-
-    page.fill("#rl-sm-heel-step", "6")
-    page.click("#rl-sm-submit")
-    hi = _js_num(sm["heel_step_deg"]["maximum"])
-    refused("rl-sm-form", "params.heel_step_deg", "Heel step of the GZ tables", f"≤ {hi} deg", "#rl-sm-heel-step")
+    one_per_card = (  # (card, input, value, parameter, label, the bound as the message states it)
+        ("rl-decay", "#rl-decay-phi0", "0.1", "initial_roll_deg", "Initial heel",
+         f"≥ {_js_num(dec['initial_roll_deg']['minimum'])} deg"),
+        ("rl-is", "#rl-is-nd", str(ist["n_delta"]["maximum"] + 1), "n_delta", "δ points",
+         f"≤ {_js_num(ist['n_delta']['maximum'])}"),
+        ("rl-sm", "#rl-sm-heel-step", "6", "heel_step_deg", "Heel step of the GZ tables",
+         f"≤ {_js_num(sm['heel_step_deg']['maximum'])} deg"),
+    )
+    for card, sel, value, key, label, why in one_per_card:
+        page.fill(sel, value)
+        page.click(f"#{card}-submit")
+        refused(f"{card}-form", f"params.{key}", label, why, sel)
 
     page.wait_for_timeout(300)
-    assert len(httpx.get(f"{base_url}/api/v1/jobs", params={"limit": 200}, timeout=30).json()["jobs"]) == jobs_before
+    assert job_count(base_url) == jobs_before
     for p in ("rl-sim", "rl-decay", "rl-is", "rl-sm"):
         assert page.is_hidden(f"#{p}-progress")
     assert_no_js_errors(page)

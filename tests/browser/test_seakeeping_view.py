@@ -33,7 +33,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from .conftest import assert_no_js_errors
+from .conftest import open_from_hull_page, assert_no_js_errors, field_error
 
 pytestmark = pytest.mark.browser
 
@@ -65,10 +65,7 @@ def finite(values) -> bool:
 
 def test_seakeeping_raos_and_msi_on_demo_wigley(page, base_url):
     hull = demo_hull(base_url, "Wigley 4 m")
-    page.goto(f"/#/hulls/{hull['id']}")
-    page.wait_for_selector('#bodyplan-plot[data-ready="1"]')
-    page.click("#tab-seakeeping")
-    page.wait_for_selector("#sk-form")
+    open_from_hull_page(page, hull["id"], "tab-seakeeping", "sk-form")
 
     # Prefilled from the hull's metadata loading condition.
     cond = hull["metadata"]["loading_conditions"][0]
@@ -193,9 +190,7 @@ def test_seakeeping_bad_inputs_next_to_fields(page, base_url):
         page.click("#sk-kxx-typical")
     page.fill("#sk-kyy", "")
     page.click("#sk-rao-submit")
-    err = page.locator('#sk-form [data-field="params.loading.kyy_m"] .field-error')
-    err.wait_for()
-    assert "kyy_m" in err.inner_text() and "pitch radius of gyration" in err.inner_text()
+    field_error(page, "params.loading.kyy_m", "kyy_m", "pitch radius of gyration", form="#sk-form")
     assert page.get_attribute("#sk-kyy", "aria-invalid") == "true"
     assert page.locator("#sk-heave-plot").count() == 0
     page.screenshot(path="/tmp/hullab_seakeeping_errors.png", full_page=True)
@@ -205,8 +200,6 @@ def test_seakeeping_bad_inputs_next_to_fields(page, base_url):
     page.click("#sk-mode-msi")
     page.locator("#sk-points tr.pt-row").nth(1).locator("input.pt-x").fill("")
     page.click("#sk-msi-submit")
-    err = page.locator('#sk-form [data-field="params.points.1.x_m"] .field-error')
-    err.wait_for()
-    assert "x_m" in err.inner_text()
+    field_error(page, "params.points.1.x_m", "x_m", form="#sk-form")
     assert page.locator("#sk-msi-table").count() == 0
     assert_no_js_errors(page, allow=("status of 422",))
