@@ -41,3 +41,14 @@ def test_shared_helpers_are_defined_once():
     where = {name: [str(p.relative_to(JS)) for p in JS.rglob("*.js") if re.search(pattern, p.read_text())]
              for name, pattern in defs.items()}
     assert all(len(files) == 1 for files in where.values()), where
+
+
+def test_the_dashboard_computes_no_physics():
+    """Issue 11: "the dashboard computes no physics (it asks the API)". The views, core and forms
+    hold no square root, exponential, natural logarithm or trigonometric function and no
+    gravity, except core/units.js, whose named unit conversions (Fn <-> m/s, omega <-> lambda,
+    Froude scaling of a default) show a typed value in another unit. log10 (plot axes) is allowed."""
+    physics = re.compile(r"Math\.(sqrt|cbrt|exp|log|log1p|sin|cos|tan|asin|acos|atan|atan2|hypot)\(|\bimport\s*\{[^}]*\bG\b")
+    bad = [f"{p.relative_to(JS)}:{i}: {line.strip()[:90]}" for p in sorted(JS.rglob("*.js")) if p.name != "units.js"
+           for i, line in enumerate(p.read_text().splitlines(), 1) if physics.search(line)]
+    assert bad == []

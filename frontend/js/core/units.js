@@ -13,6 +13,10 @@ export const mpsToFn = (v, L) => v / Math.sqrt(G * L);
  * non-dimensional frequency the RAO defaults are set in. */
 export const lengthFrequency = (L) => Math.sqrt(G / L);
 
+/** Froude scaling of a time from a reference length to L: times scale as sqrt(L / L_ref)
+ * (a default duration set for one ship, carried to another). */
+export const froudeTimeScale = (L, Lref) => Math.sqrt(L / Lref);
+
 /** Deep-water regular wave: length [m] of a frequency [rad/s], lambda = 2 pi g / omega^2, and back
  * (a unit change between the two ways the forms let a frequency be typed). */
 export const waveLength = (omega) => (2 * Math.PI * G) / (omega * omega);

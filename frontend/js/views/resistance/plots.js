@@ -2,7 +2,6 @@
 
 import { fmt, isNum, escapeHtml } from "../../core/ui.js";
 import { renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
-import { G } from "../../core/units.js";
 import { REGIMES, PORPOISING, X_AXES, COMPONENTS, arr, num, scaled, xOf, tname } from "./common.js";
 
 /** Hover text of a speed's warnings (wrapped at ~70 characters). */

@@ -3,7 +3,6 @@
 import { api } from "../../core/api.js";
 import { h, fmt, DASH, isNum, warningItemsCard } from "../../core/ui.js";
 import { plotCard } from "../../core/plots.js";
-import { G } from "../../core/units.js";
 import { REGIMES, PORPOISING, X_AXES, SPEED_UNITS, arr, num, casesOf, forceUnit, powerUnit } from "./common.js";
 import { drawPower, drawAttitude, drawComponents, drawPorpoising } from "./plots.js";
 

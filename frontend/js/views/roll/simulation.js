@@ -4,13 +4,13 @@ import { api } from "../../core/api.js";
 import { h, fmt, selectField, numVal, inputValue, isNum } from "../../core/ui.js";
 import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
-import { fnToMps, waveLength, wavePeriod, KNOT } from "../../core/units.js";
+import { fnToMps, waveLength, wavePeriod, froudeTimeScale, KNOT } from "../../core/units.js";
 import { arr, inp, r3, speedField, warningsCard, qtyTable, AXIS, knownOmegaPhi, WAVE_TYPES, summaryBox, badge, modelInfo, modelCard, readSpeedInto, rollAnalysis, fillNums } from "./common.js";
 
 export function buildSimulation(shared) {
   const { geo } = shared;
   const L = geo.L;
-  const tScale = isNum(L) && L > 0 ? Math.sqrt(L / 275) : 1; // Froude scaling from the seed 001 ship
+  const tScale = isNum(L) && L > 0 ? froudeTimeScale(L, 275) : 1; // the defaults are set for seed 001's 275 m ship
   // Every field but the speed (kn/m·s toggle) and the sea's type (it shows one wave block or the
   // other) is built from the kind's params schema, the wave's through $defs/WaveSpec (units,
   // bounds, defaults, choices). The wave's heights, lengths and periods are nullable there but

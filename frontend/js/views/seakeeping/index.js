@@ -16,7 +16,6 @@ import { h, fmt, isNum, placeholderCard } from "../../core/ui.js";
 import { renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { jobRunner, progressBox } from "../../core/jobs.js";
 import { openHull, analysisPage } from "../../core/hull.js";
-import { G } from "../../core/units.js";
 import { geometry, halfBreadthsAt, arr, num } from "./common.js";
 import { buildForm } from "./form.js";
 import { fmtPct, renderMsi } from "./msi.js";
