@@ -8,6 +8,7 @@ from __future__ import annotations
 import logging
 
 from celery import Celery, Task, signals
+from kombu.transport.sqlalchemy import Channel
 
 from hullab.db.session import database_for
 from hullab.jobs import service
@@ -43,11 +44,7 @@ def _fresh_broker_engines_in_child(**_kwargs) -> None:
     engines in a class-level dict, which a child forked after the parent connected would share.
     Drop the inherited pooled connections (without closing the parent's) so the child opens its
     own, as :mod:`hullab.db.session` does for the job database."""
-    try:
-        from kombu.transport.sqlalchemy import Channel
-        engines = list(getattr(Channel, "_engines", {}).values())
-    except ImportError:
-        return
+    engines = list(getattr(Channel, "_engines", {}).values())
     for engine, _session_factory in engines:
         try:
             engine.dispose(close=False)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .axes import cross3, heeling_axes, up_vector
-from .hydrostatics import draft_for_volume
+from .hydrostatics import draft_for_volume, hydrostatics, plane_offset, reference_x
 from .section_integrals import StationGeometry, Volume, integrate
 from .errors import InputError
 
@@ -158,8 +158,6 @@ def float_upright(hull, loading, geom: StationGeometry | None = None) -> Floatin
     ``draft_m`` fixes the volume at that even-keel draft; ``displacement_kg`` fixes it by mass.
     Without ``LCG_m`` the hull floats even keel (LCG taken at the even-keel LCB).
     """
-    from .hydrostatics import plane_offset, reference_x
-
     geom = geom or StationGeometry.from_hull(hull)
     x_ref = reference_x(hull)
     n0 = up_vector(0.0, 0.0)
@@ -207,8 +205,6 @@ def equilibrium_hydrostatics(hull, loading):
     Returns ``(Hydrostatics, FloatingCondition)``: the particulars at the balanced draft and
     trim, with GM for the loading's KG.
     """
-    from .hydrostatics import hydrostatics
-
     geom = StationGeometry.from_hull(hull)
     cond = float_upright(hull, loading, geom)
     hs = hydrostatics(hull, cond.draft_m, cond.trim_deg, KG_m=loading.KG_fluid_m, rho=loading.rho,

@@ -31,8 +31,6 @@ G = 9.80665
 
 def tc60() -> Hull:
     """TC-60 semi-displacement model, seed 000 Table 2, as a round-bilge hull from particulars."""
-    from ..hydrostatics import hydrostatics  # lazy: the library only needs it for metadata
-
     h = round_bilge(length_m=0.950, breadth_m=0.166, draft_m=0.044, depth_m=0.10,
                     Cb=0.542, Cm=0.734, name="TC-60 (reconstructed)")
     disp_kg = 34.923 / G

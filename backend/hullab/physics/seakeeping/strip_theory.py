@@ -23,8 +23,10 @@ relative to the wave crest at the centre of gravity, lead positive.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 
 import numpy as np
+from scipy.interpolate import PchipInterpolator
 
 from ..constants import G
 from ..equilibrium import float_upright
@@ -32,6 +34,7 @@ from ..hull.types import Hull
 from ..hydrostatics import hydrostatics
 from ..loading import Loading
 from .sections import hull_section_coefficients
+from .sections.multipoles import RADIATION
 from ..errors import InputError
 
 
@@ -110,12 +113,10 @@ class SectionTable:
     draft_m, area_m2), so heave/pitch and roll share one table.
     """
 
-    FIELDS = ("a22", "b22", "a33", "b33", "a44", "b44", "a24", "b24", "a42", "b42")
+    FIELDS = RADIATION
 
     def __init__(self, hull: Hull, draft_m: float, omega_min: float, omega_max: float,
                  rho: float, n: int = 48):
-        from scipy.interpolate import PchipInterpolator
-
         lo, hi = max(omega_min, 1e-3) / 1.05, omega_max * 1.05
         self.grid = np.geomspace(lo, hi, n)
         sec = hull_section_coefficients(hull, draft_m, self.grid, rho=rho, g=G)
@@ -132,8 +133,6 @@ class SectionTable:
 
     def at(self, omega_e_abs):
         """Coefficients (n_stations, n_omega) at |omega_e| (clipped to the table's range)."""
-        from types import SimpleNamespace
-
         w = np.asarray(omega_e_abs, dtype=float)
         x = np.log(np.clip(w, self.grid[0], self.grid[-1]))
         return SimpleNamespace(omega_radps=w, **{f: f_(x) for f, f_ in self._interp.items()}, **self.fixed)
