@@ -298,3 +298,27 @@ def test_repeat_runs_at_the_same_speed_are_used_as_they_are():
     assert current.n == idx.size
     offered = [d["recommendation"]["add"], *(a["add"] for a in d["alternatives"])]
     assert ["resistance.air_drag"] in offered, d["summary"]
+
+
+@pytest.mark.parametrize("speeds", [[2.0, 5.0], [1.5, 7.0]])
+def test_a_wider_speed_range_does_not_separate_air_drag_from_spray(speeds):
+    """What the catalog tells the user to measure must separate the look-alikes it names. On the
+    V-hull model (seed 002 Model III, 1.9 kg) air drag (C_D A 0.02 m^2) hidden in a noise-free
+    curve at 18 speeds: fitting whisker spray instead leaves it within 0.3 noise deviations
+    (1 % of the top resistance, RMS) of the fit with the air drag, over the usual planing range
+    and over a range twice as wide, so the catalog does not offer a wider speed range for this
+    pair (it asks for the spray or the air drag measured apart)."""
+    from hullab.workbench.catalog import EFFECTS
+    from hullab.workbench.fitting import fit
+
+    hull = v_hull("III")
+    cond = {"loading": {"KG_m": 0.05, "displacement_kg": 1.9, "water": "fresh"}}
+    m = synthesize(hull, "resistance", {**cond, "n_speeds": 18, "froude_volume_range": speeds},
+                   {"resistance.air_drag": {"cda_m2": 0.02}}, noise_relative=0.0)
+    model = model_for("resistance")
+    prep = model.prepare(hull, cond, m)
+    sigma = 0.01 * float(np.max(np.abs(m.y)))
+    air, spray = fit(model, prep, ("resistance.air_drag",)), fit(model, prep, ("resistance.whisker_spray",))
+    assert np.sqrt(max(spray.rss - air.rss, 0.0) / air.n) < 0.3 * sigma
+    for a, b in (("resistance.air_drag", "resistance.whisker_spray"), ("resistance.whisker_spray", "resistance.air_drag")):
+        assert "measured apart" in EFFECTS[a].separated_by[b]

@@ -180,12 +180,18 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "extra drag growing with speed like the friction but rising with deadrise and at low trim",
         "Savitsky, DeLorme & Datla (2007)", ("resistance",),
         (P("spray_scale", "-", 0.0, 3.0, 1.0, "scale on the spray-sheet drag"),),
-        {"resistance.air_drag": "runs over a wider speed range: spray drag follows the wetted spray area, "
-                                "air drag V^2 at fixed frontal area",
-         "resistance.roughness_allowance": "runs at two LCGs (two trims): the spray area b^2 / (4 sin 2 alpha) "
-                                           "grows steeply as the trim falls, the friction of the bottom does not",
-         "resistance.appendage_drag": "runs at two LCGs (two trims), or with the appendages removed: spray drag "
-                                      "depends on the trim, appendage drag does not"},
+        # What separates the V^2-like drags was tried on the truth simulator (V-hull model, 1 %
+        # noise): a wider speed range, a second LCG or a second displacement leave each pair
+        # within 0.6 noise deviations; only a direct measurement of one of them separates.
+        {"resistance.air_drag": "the spray measured apart: underwater photographs of the wetted keel and chine "
+                                "lengths fix the spray area; or the air drag measured apart (wind tunnel, or "
+                                "C_D x frontal area). On a resistance curve both grow as V^2: neither a wider "
+                                "speed range nor a second LCG separates them at 1 % dynamometer accuracy",
+         "resistance.roughness_allowance": "underwater photographs of the wetted keel and chine lengths (they fix "
+                                           "the spray area and the wetted bottom); runs at two LCGs help only at "
+                                           "a dynamometer accuracy near 0.1 %",
+         "resistance.appendage_drag": "a run with the appendages removed; runs at two LCGs help only at a "
+                                      "dynamometer accuracy near 0.1 %"},
         family="resistance.drag",
     ),
     Effect(
@@ -194,10 +200,12 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "a residual growing exactly with V^2, largest at top speed",
         "ITTC 7.5-02-03-01.4", ("resistance",),
         (P("cda_m2", "m^2", 0.0, 50.0, 1.0, "C_D x frontal area"),),
-        {"resistance.whisker_spray": "runs over a wider speed range",
-         "resistance.roughness_allowance": "runs at two displacements: roughness drag follows the wetted bottom "
-                                           "area, which grows with the load, air drag does not; or a wind-tunnel "
-                                           "test of the above-water body"},
+        {"resistance.whisker_spray": "the air drag measured apart (wind tunnel, or C_D x frontal area), or the "
+                                     "spray area from underwater photographs of the wetted lengths: a wider "
+                                     "speed range does not separate them at 1 % dynamometer accuracy",
+         "resistance.roughness_allowance": "a wind-tunnel test of the above-water body (or C_D x frontal area); "
+                                           "runs at two displacements (roughness follows the wetted bottom, "
+                                           "which grows with the load) help only near 0.1 % accuracy"},
         family="resistance.drag",
     ),
     Effect(
@@ -206,10 +214,11 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "a V^2 residual in water (not air): like air drag but 800 x larger per area",
         "Hoerner (1965); Savitsky (1964) appendages", ("resistance",),
         (P("app_area_m2", "m^2", 0.0, 20.0, 0.1, "wetted appendage area times (1 + k)"),),
-        {"resistance.roughness_allowance": "a run with the appendages removed, or runs at two displacements: "
-                                           "roughness drag follows the wetted bottom area, appendage drag does not",
-         "resistance.air_drag": "appendage drag scales with water density: a run in fresh vs salt water, "
-                                "or the appendage removed"},
+        {"resistance.roughness_allowance": "a run with the appendages removed; runs at two displacements "
+                                           "(roughness follows the wetted bottom, appendage drag does not) "
+                                           "separate them at a dynamometer accuracy near 0.1 %, not at 1 %",
+         "resistance.air_drag": "a run with the appendages removed (fresh against salt water changes the water "
+                                "drags by only 2.5 %)"},
         family="resistance.drag",
     ),
     Effect(
