@@ -122,3 +122,20 @@ def open_from_hull_page(page, hull_id, tab: str, form: str) -> None:
     page.wait_for_selector('#bodyplan-plot[data-ready="1"]')
     page.click(f"#{tab}")
     page.wait_for_selector(f"#{form}")
+
+
+def refused_at(page, field: str, label: str, bound: str, form: str, input_selector: str) -> None:
+    """A value the form refused itself: the message under the field names the field's label and
+    the bound it breaks, and the input is marked invalid."""
+    field_error(page, field, label, bound, form=form)
+    assert page.get_attribute(input_selector, "aria-invalid") == "true"
+
+
+def assert_no_job_sent(page, base_url: str, jobs_before: int, absent: tuple[str, ...] = ()) -> None:
+    """Nothing reached the server (the job count is unchanged), no result element in ``absent``
+    was drawn, and the page raised no JavaScript error."""
+    page.wait_for_timeout(300)
+    assert job_count(base_url) == jobs_before
+    for selector in absent:
+        assert page.locator(selector).count() == 0
+    assert_no_js_errors(page)

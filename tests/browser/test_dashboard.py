@@ -18,7 +18,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from .conftest import EXAMPLES, assert_no_js_errors, field_error, fill_form
+from .conftest import EXAMPLES, assert_no_js_errors, field_error, fill_form, job_count, refused_at, assert_no_job_sent
 
 pytestmark = pytest.mark.browser
 
@@ -218,6 +218,51 @@ def test_demo_hull_wave_comparison(page, base_url):
     assert float(page.input_value("#gz-wave-length")) == pytest.approx(demo["particulars"]["length_m"])
     assert float(page.input_value("#gz-wave-height")) == pytest.approx(demo["particulars"]["length_m"] / 20)
     assert_no_js_errors(page)
+
+
+def _defs(schema: dict, ref_holder: dict) -> dict:
+    """The properties of the $defs entry a property points at ($ref, or anyOf [$ref, null])."""
+    ref = ref_holder.get("$ref") or next(s["$ref"] for s in ref_holder["anyOf"] if "$ref" in s)
+    return schema["$defs"][ref.rsplit("/", 1)[-1]]["properties"]
+
+
+def test_gz_form_is_built_from_the_params_schema(page, base_url):
+    """The GZ form's scalar fields come from GET /api/v1/kinds (the gz kind's pydantic contract),
+    compared exactly: the trim choices are the schema's enum in its order with its default
+    selected; the wave's length and height minima are ``$defs/WaveParams``' (an exclusive minimum
+    as min), the running trim's min/max ``$defs/AttitudeParams``', the free surface's minimum
+    ``$defs/LoadingParams``' (each reached through its ``$ref``). A running trim beyond the
+    schema's maximum is stopped at its field with the field's label and the bound, and no job is
+    submitted."""
+    kinds = httpx.get(f"{base_url}/api/v1/kinds", timeout=30).json()["kinds"]
+    schema = next(k for k in kinds if k["name"] == "gz")["params_schema"]
+    props = schema["properties"]
+    wave, att = _defs(schema, props["wave"]), _defs(schema, props["attitude"])
+    loading = _defs(schema, props["loading"])
+    hulls = httpx.get(f"{base_url}/api/v1/hulls", timeout=30).json()["hulls"]
+    demo = next(h for h in hulls if h["source"] == "library:demo" and "box" in h["name"].lower())
+    page.goto(f"/#/hulls/{demo['id']}/gz")
+    page.wait_for_selector("#gz-form")
+
+    def bounds(sel):
+        return [float(page.get_attribute(sel, a)) for a in ("min", "max")]
+
+    assert page.eval_on_selector_all("#gz-trim option", "els => els.map(e => e.value)") == props["trim"]["enum"]
+    assert page.input_value("#gz-trim") == props["trim"]["default"]
+    assert float(page.get_attribute("#gz-wave-length", "min")) == wave["length_m"]["exclusiveMinimum"]
+    assert float(page.get_attribute("#gz-wave-height", "min")) == wave["height_m"]["minimum"]
+    assert page.get_attribute("#gz-wave-crest", "min") is None  # no bound in the contract
+    assert bounds("#gz-att-trim") == [att["trim_deg"]["minimum"], att["trim_deg"]["maximum"]]
+    assert float(page.get_attribute("#gz-fs", "min")) == loading["free_surface_m"]["minimum"]
+    assert page.get_attribute("#gz-fs", "placeholder") == "0"
+
+    jobs_before = job_count(base_url)
+    page.check("#gz-att-on")
+    page.fill("#gz-att-trim", f"{att['trim_deg']['maximum'] + 5:g}")  # steeper than the contract allows
+    page.click("#gz-submit")
+    refused_at(page, "params.attitude.trim_deg", "Trim (bow up +)", f"≤ {att['trim_deg']['maximum']:g} deg",
+               "#gz-form", "#gz-att-trim")
+    assert_no_job_sent(page, base_url, jobs_before, ("#gz-plot",))
 
 
 def test_navigation_has_no_js_errors(page, base_url):

@@ -18,6 +18,8 @@ Checks and tolerances:
 * the result.csv link answers 200 with one row per speed; the plot CSV buttons download.
 Bad inputs: KG left empty -> the API's "params.loading.KG_m" message under the KG input; a speed
 range starting at 0 -> the message under the speed inputs, no job submitted.
+Form from the contract: the scalar fields' choices, bounds and defaults equal GET /api/v1/kinds'
+params schema of the kind exactly; an efficiency above its maximum is refused at its field.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from .conftest import open_from_hull_page, assert_no_js_errors
+from .conftest import open_from_hull_page, assert_no_js_errors, job_count, refused_at, assert_no_job_sent
 
 pytestmark = pytest.mark.browser
 
@@ -201,3 +203,59 @@ def test_resistance_compare_two_hulls(page, base_url):
         assert traces[case["label"]]["y"] == pytest.approx(case["resistance_N"], rel=1e-9)
     assert page.locator("#res-table tr.group").count() == 2
     assert_no_js_errors(page)
+
+
+def _num(prop: dict) -> dict:
+    """The number branch of an optional property (anyOf [number, null]), else the property."""
+    return next((s for s in prop.get("anyOf", []) if s.get("type") != "null"), prop)
+
+
+def test_resistance_form_is_built_from_the_params_schema(page, base_url):
+    """The resistance form's scalar fields come from GET /api/v1/kinds (the kind's pydantic
+    contract), compared exactly: the friction-line choices are the schema's enum in its order with
+    its default selected, the whisker-spray switch is off as its default; efficiency, roughness
+    allowance, thrust angle, air drag and Savitsky's direct inputs take the schema's minimum and
+    maximum as min/max (an exclusive bound as the bound), and the values shown are the schema's
+    defaults where it has one. A propulsive efficiency above the schema's maximum (1) is stopped at
+    its field with the field's label and the bound, and no job is submitted."""
+    kinds = httpx.get(f"{base_url}/api/v1/kinds", timeout=30).json()["kinds"]
+    props = next(k for k in kinds if k["name"] == "resistance")["params_schema"]["properties"]
+    hull = demo_hull(base_url, "Model I (")
+    page.goto(f"/#/hulls/{hull['id']}/resistance")
+    page.wait_for_selector("#res-form")
+
+    def bounds(sel):
+        return [float(page.get_attribute(sel, a)) for a in ("min", "max")]
+
+    def lo(prop):
+        n = _num(prop)
+        return n.get("minimum", n.get("exclusiveMinimum"))
+
+    def hi(prop):
+        n = _num(prop)
+        return n.get("maximum", n.get("exclusiveMaximum"))
+
+    assert page.eval_on_selector_all("#res-friction option", "els => els.map(e => e.value)") == props["friction_line"]["enum"]
+    assert page.input_value("#res-friction") == props["friction_line"]["default"]
+    assert page.is_checked("#res-spray") is props["whisker_spray"]["default"]
+    for sel, key in (("#res-eff", "efficiency"), ("#res-dcf", "roughness_allowance")):
+        assert bounds(sel) == [lo(props[key]), hi(props[key])]
+        assert float(page.input_value(sel)) == props[key]["default"]
+    for sel, key in (("#res-thrust-angle", "thrust_angle_deg"), ("#res-cd-air", "air_drag_coefficient"),
+                     ("#res-d-deadrise", "deadrise_deg")):
+        assert bounds(sel) == [lo(props[key]), hi(props[key])]
+    for sel, key in (("#res-frontal", "frontal_area_m2"), ("#res-d-lcg", "lcg_m"), ("#res-d-vcg", "vcg_m"),
+                     ("#res-d-beam", "chine_beam_m"), ("#res-d-length", "length_m")):
+        assert float(page.get_attribute(sel, "min")) == lo(props[key])
+        assert page.get_attribute(sel, "max") is None
+    # A direct input takes the API's error locations of a single craft and of the first case.
+    assert page.get_attribute('[data-field="params.lcg_m|params.cases.0.lcg_m"] input', "id") == "res-d-lcg"
+
+    jobs_before = job_count(base_url)
+    page.fill("#res-kg", str(KG))
+    fill_sweep(page, "0.5", "1.0", "0.1")
+    page.fill("#res-eff", f"{hi(props['efficiency']) + 0.5:g}")
+    page.click("#res-submit")
+    refused_at(page, "params.efficiency", "Propulsive efficiency η", f"≤ {hi(props['efficiency']):g}",
+               "#res-form", "#res-eff")
+    assert_no_job_sent(page, base_url, jobs_before, ("#res-power-plot",))

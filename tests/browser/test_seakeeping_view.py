@@ -23,6 +23,9 @@ CG point's (pitch adds x·θ at the bow; near G only heave is left); the wave sp
 job's (relative 1e-9); the heat map has the grid's ny × nx cells.
 Bad inputs: kyy cleared -> the API's "params.loading.kyy_m" message under the kyy input and no
 plot; a deck point's x cleared -> the message under that cell. No page errors.
+Forms from the contracts: the RAO and MSI scalar fields' choices, bounds and defaults equal GET
+/api/v1/kinds' params schemas of ``rao`` and ``msi`` exactly; one value beyond a bound per kind is
+refused at its field.
 """
 
 from __future__ import annotations
@@ -33,7 +36,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from .conftest import open_from_hull_page, assert_no_js_errors, field_error
+from .conftest import open_from_hull_page, assert_no_js_errors, field_error, job_count, refused_at, assert_no_job_sent
 
 pytestmark = pytest.mark.browser
 
@@ -203,3 +206,74 @@ def test_seakeeping_bad_inputs_next_to_fields(page, base_url):
     field_error(page, "params.points.1.x_m", "x_m", form="#sk-form")
     assert page.locator("#sk-msi-table").count() == 0
     assert_no_js_errors(page, allow=("status of 422",))
+
+
+def _num(prop: dict) -> dict:
+    """The number branch of an optional property (anyOf [number, null]), else the property."""
+    return next((s for s in prop.get("anyOf", []) if s.get("type") != "null"), prop)
+
+
+def _defs(schema: dict, ref_holder: dict) -> dict:
+    """The properties of the $defs entry a property points at ($ref, or anyOf [$ref, null])."""
+    ref = ref_holder.get("$ref") or next(s["$ref"] for s in ref_holder["anyOf"] if "$ref" in s)
+    return schema["$defs"][ref.rsplit("/", 1)[-1]]["properties"]
+
+
+def test_seakeeping_forms_are_built_from_the_params_schema(page, base_url):
+    """The RAO and MSI fields come from GET /api/v1/kinds (the kinds' pydantic contracts), compared
+    exactly: the engine and spectrum choices are the schemas' enums in their order (the engine's
+    default selected); each checked input's min/max are the schema's minimum/maximum (an exclusive
+    bound as the bound) and its value the schema's default where it has one; the sea's and the
+    grid's fields take the bounds of ``$defs/SeaParams`` and ``$defs/GridParams`` reached through
+    their ``$ref``, the grid counts are whole numbers (step 1). A value beyond a bound is stopped at
+    its field with the field's label and the bound -- the RAO's damping wave amplitude 0 (exclusive
+    minimum; in the collapsed "Roll damping", opened to show it) and the MSI exposure over its
+    maximum -- and no job is submitted."""
+    kinds = httpx.get(f"{base_url}/api/v1/kinds", timeout=30).json()["kinds"]
+    schemas = {k["name"]: k["params_schema"] for k in kinds}
+    rao, msi = schemas["rao"]["properties"], schemas["msi"]["properties"]
+    sea, grid = _defs(schemas["msi"], msi["sea"]), _defs(schemas["msi"], msi["grid"])
+    hull = demo_hull(base_url, "Wigley 4 m")
+    page.goto(f"/#/hulls/{hull['id']}/seakeeping")
+    page.wait_for_selector("#sk-form")
+
+    def options(sel):
+        return page.eval_on_selector_all(f"{sel} option", "els => els.map(e => e.value)")
+
+    def bounds(sel):
+        return [float(page.get_attribute(sel, a)) for a in ("min", "max")]
+
+    def lo_hi(prop):
+        n = _num(prop)
+        return [n.get("minimum", n.get("exclusiveMinimum")), n.get("maximum", n.get("exclusiveMaximum"))]
+
+    # ---- RAO
+    assert options("#sk-engine") == rao["engine"]["enum"]
+    assert page.input_value("#sk-engine") == rao["engine"]["default"]
+    assert bounds("#sk-wave-amp") == lo_hi(rao["wave_amplitude_m"])
+    assert page.input_value("#sk-wave-amp") == ""  # optional: the engine's default
+    # ---- MSI
+    assert options("#sk-spectrum") == sea["spectrum"]["enum"]
+    assert bounds("#sk-hs") == lo_hi(sea["Hs_m"])
+    assert bounds("#sk-tp") == lo_hi(sea["Tp_s"])
+    for sel, key in (("#sk-msi-heading", "heading_deg"), ("#sk-exposure", "exposure_h"), ("#sk-reg-amp", "regular_wave_amplitude_m")):
+        assert bounds(sel) == lo_hi(msi[key])
+        assert float(page.input_value(sel)) == msi[key]["default"]
+    for sel, key in (("#sk-grid-nx", "nx"), ("#sk-grid-ny", "ny")):
+        assert bounds(sel) == lo_hi(grid[key])
+        assert page.get_attribute(sel, "step") == "1"
+
+    jobs_before = job_count(base_url)
+    assert not page.is_visible("#sk-wave-amp")  # "Roll damping" starts collapsed
+    page.evaluate("document.getElementById('sk-wave-amp').value = '0'")
+    page.click("#sk-rao-submit")
+    lo = lo_hi(rao["wave_amplitude_m"])[0]
+    refused_at(page, "params.wave_amplitude_m", "Wave amplitude for roll damping", f"> {lo:g} m", "#sk-form",
+               "#sk-wave-amp")
+
+    page.click("#sk-mode-msi")
+    page.fill("#sk-exposure", f"{msi['exposure_h']['maximum'] + 6:g}")  # longer than the contract allows
+    page.click("#sk-msi-submit")
+    refused_at(page, "params.exposure_h|params.msi_model", "Exposure", f"≤ {msi['exposure_h']['maximum']:g} h",
+               "#sk-form", "#sk-exposure")
+    assert_no_job_sent(page, base_url, jobs_before, ("#sk-heave-plot", "#sk-msi-table"))

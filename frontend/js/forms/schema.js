@@ -88,13 +88,15 @@ export function property(schema, name) {
  * ``choices`` {value: text} labels the enum values (default: the values themselves). A choice's
  * hint defaults to the schema's description (``hint: null``: none). ``required`` makes an optional
  * value required (where the contract requires it by a rule of its own, e.g. a regular wave's height).
+ * ``field`` is the wrapper's data-field, the API error locations that land on it (default
+ * "params.<name>"; several joined by "|", e.g. "params.lcg_m|params.cases.0.lcg_m").
  * Returns the field's wrapper element; :func:`readSchemaFields` and :func:`fillSchemaFields` read
  * and fill it.
  */
-export function schemaField(schema, name, { id, label, hint, placeholder, choices = {}, required = false }) {
+export function schemaField(schema, name, { id, label, hint, placeholder, choices = {}, required = false, field: at = null }) {
   const p = property(schema, name);
   if (required) p.optional = false;
-  const dataField = `params.${name}`;
+  const dataField = at || `params.${name}`;
   let el;
   if (p.type === "boolean") {
     el = h("div", { class: "field check", "data-field": dataField },

@@ -5,13 +5,14 @@
 
 import { api } from "../core/api.js";
 import {
-  h, fmt, DASH, field, selectField, clearErrors, showErrors, numVal, kvTable,
+  h, fmt, DASH, field, clearErrors, showErrors, numVal, kvTable,
   particulars, designDraft, metadataKG, inputValue, isNum, inp, busyOf, placeholderCard, warningItemsCard,
 } from "../core/ui.js";
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../core/plots.js";
 import { jobRunner, progressBox } from "../core/jobs.js";
 import { sectionsOf, openHull, analysisPage } from "../core/hull.js";
 import { loadingCard } from "../forms/loading.js";
+import { kindSchemas, schemaField, readSchemaFields, fillSchemaFields } from "../forms/schema.js";
 
 export const NAME = "gz";
 const RAD = 180 / Math.PI; // 57.2958 deg
@@ -24,7 +25,7 @@ const DERIVED_ORDER = [
 const EQ_ORDER = ["draft_m", "trim_deg", "displacement_kg", "KG_m", "LCG_m", "GM_m"];
 
 export async function render(root, params, ctx) {
-  const hull = await openHull(ctx, params.id, "Stability");
+  const [hull, schemas] = await Promise.all([openHull(ctx, params.id, "Stability"), kindSchemas()]);
   if (!hull) return null;
   const p = particulars(hull);
   const secs = sectionsOf(hull);
@@ -33,7 +34,7 @@ export async function render(root, params, ctx) {
   const L = p.L ?? (xs.length ? Math.max(...xs) - xMin : null);
   const xMid = isNum(L) ? xMin + L / 2 : null;
 
-  const form = buildForm(hull, p, L, xMid);
+  const form = buildForm(hull, p, L, xMid, schemas.gz);
   const results = h("div", { id: "gz-results", class: "stack" },
     placeholderCard("No result yet", "Set the loading condition and press “Compute GZ”. The job runs on the worker; its progress appears here."));
   const progress = progressBox();
@@ -51,33 +52,42 @@ export async function render(root, params, ctx) {
 
 // ---------- form ----------
 
-function buildForm(hull, p, L, xMid) {
+function buildForm(hull, p, L, xMid, schema) {
   const T = designDraft(hull);
   const KG = metadataKG(hull);
-  const fsF = field({ label: "Free-surface rise GG′ (optional)", unit: "m", name: "free_surface_m", id: "gz-fs", field: "params.loading.free_surface_m", placeholder: "0", hint: "Σ FSM / Δ; added to KG (fluid GM)." });
+  // The scalar parameters (free surface, trim, wave, running attitude) are built from the kind's
+  // params schema: units, bounds, defaults and choices from the contract. The loading card and
+  // the heel range (a list) are the view's own.
+  const fsF = schemaField(schema, "loading.free_surface_m", { id: "gz-fs", label: "Free-surface rise GG′ (optional)", placeholder: "0", hint: "Σ FSM / Δ; added to KG (fluid GM)." });
+  inp(fsF).value = ""; // blank: the contract's default 0 (the loading card shows a zero blank too)
   const card = loadingCard({
     prefix: "gz", hull, geo: { ...p, L, T }, paths: ["params.loading"], waterField: "params.water",
     radioIds: { draft: "gz-mode-draft", disp: "gz-mode-disp" }, kgValue: KG, kgHint: "Centre of gravity above the baseline.",
     kgPlaceholder: isNum(p.D) ? `e.g. ${fmt(p.D * 0.5, { sig: 3 })}` : "", lcgPlaceholder: "from AP", lcgHint: "Forward + from the hull origin; blank: even keel.",
     extras: [{ key: "free_surface_m", f: fsF, label: "Free-surface rise" }],
   });
-  const trimF = selectField({ label: "Trim while heeling", name: "trim", id: "gz-trim", field: "params.trim", options: [["free", "Free (balanced LCG)"], ["fixed", "Fixed"]], value: "free" });
+  const trimF = schemaField(schema, "trim", { id: "gz-trim", label: "Trim while heeling", choices: { free: "Free (balanced LCG)", fixed: "Fixed" } });
   const fromF = field({ label: "Heel from", unit: "deg", name: "heel_from", id: "gz-heel-from", value: "0" });
   const toF = field({ label: "to", unit: "deg", name: "heel_to", id: "gz-heel-to", value: "90" });
   const stepF = field({ label: "step", unit: "deg", name: "heel_step", id: "gz-heel-step", value: "2", min: 0 });
   const heelGroup = h("div", { class: "field group", "data-field": "params.heels_deg|heels_deg" }, h("div", { class: "row three" }, fromF, toF, stepF));
 
   const waveOn = h("input", { type: "checkbox", id: "gz-wave-on", name: "wave_on" });
-  const lamF = field({ label: "Length λ", unit: "m", name: "wave_length_m", id: "gz-wave-length", field: "params.wave.length_m", min: 0 });
-  const hwF = field({ label: "Height H", unit: "m", name: "wave_height_m", id: "gz-wave-height", field: "params.wave.height_m", min: 0 });
-  const crestF = field({ label: "Crest x₀", unit: "m", name: "wave_crest_x_m", id: "gz-wave-crest", field: "params.wave.crest_x_m", placeholder: "amidships", hint: isNum(xMid) ? `Amidships x = ${fmt(xMid)} m` : null });
+  const lamF = schemaField(schema, "wave.length_m", { id: "gz-wave-length", label: "Length λ" });
+  const hwF = schemaField(schema, "wave.height_m", { id: "gz-wave-height", label: "Height H" });
+  const crestF = schemaField(schema, "wave.crest_x_m", { id: "gz-wave-crest", label: "Crest x₀", placeholder: "amidships", hint: isNum(xMid) ? `Amidships x = ${fmt(xMid)} m` : null });
   const waveBox = h("fieldset", { class: "sub-fieldset", "data-field": "params.wave" },
     h("legend", {}, h("label", {}, waveOn, " Longitudinal wave (quasi-static)")),
     h("div", { class: "row three collapsible" }, lamF, hwF, crestF));
 
   const attOn = h("input", { type: "checkbox", id: "gz-att-on", name: "attitude_on" });
-  const sinkF = field({ label: "Sinkage (down +)", unit: "m", name: "sinkage_m", id: "gz-sinkage", field: "params.attitude.sinkage_m", value: "0" });
-  const attTrimF = field({ label: "Trim (bow up +)", unit: "deg", name: "att_trim_deg", id: "gz-att-trim", field: "params.attitude.trim_deg", value: "0" });
+  const sinkF = schemaField(schema, "attitude.sinkage_m", { id: "gz-sinkage", label: "Sinkage (down +)" });
+  const attTrimF = schemaField(schema, "attitude.trim_deg", { id: "gz-att-trim", label: "Trim (bow up +)" });
+  // The contract has no default attitude (both values required): the view starts from rest.
+  inp(sinkF).value = "0";
+  inp(attTrimF).value = "0";
+  const waveFields = [lamF, hwF, crestF];
+  const attFields = [sinkF, attTrimF];
   const attBox = h("fieldset", { class: "sub-fieldset", "data-field": "params.attitude" },
     h("legend", {}, h("label", {}, attOn, " Running attitude (prescribed)")),
     h("div", { class: "row collapsible" }, sinkF, attTrimF));
@@ -145,7 +155,7 @@ function buildForm(hull, p, L, xMid) {
     },
     fill(params) {
       card.fill(params.loading || {}, params.water || (params.loading || {}).water);
-      if (params.trim) inp(trimF).value = params.trim;
+      fillSchemaFields(params, [trimF]);
       const heels = params.heels_deg;
       if (Array.isArray(heels) && heels.length > 1) {
         inp(fromF).value = inputValue(heels[0]);
@@ -153,16 +163,9 @@ function buildForm(hull, p, L, xMid) {
         inp(stepF).value = inputValue(heels[1] - heels[0]);
       }
       waveOn.checked = !!params.wave;
-      if (params.wave) {
-        inp(lamF).value = inputValue(params.wave.length_m);
-        inp(hwF).value = inputValue(params.wave.height_m);
-        inp(crestF).value = inputValue(params.wave.crest_x_m);
-      }
+      if (params.wave) fillSchemaFields(params, waveFields);
       attOn.checked = !!params.attitude;
-      if (params.attitude) {
-        inp(sinkF).value = inputValue(params.attitude.sinkage_m ?? 0);
-        inp(attTrimF).value = inputValue(params.attitude.trim_deg ?? 0);
-      }
+      if (params.attitude) fillSchemaFields(params, attFields);
       syncBoxes();
     },
   };
@@ -172,12 +175,6 @@ function buildForm(hull, p, L, xMid) {
     const bad = (f, msg) => {
       showErrors(el, { field: f.dataset.field.split("|")[0], detail: msg });
       return null;
-    };
-    const num = (f, label, { required = false } = {}) => {
-      const v = numVal(inp(f));
-      if (v === null && required) return { err: bad(f, `${label}: a value is required`) };
-      if (Number.isNaN(v)) return { err: bad(f, `${label}: not a number: '${inp(f).value}'`) };
-      return { v };
     };
     const ld = card.read();
     if (!ld) return null;
@@ -194,25 +191,10 @@ function buildForm(hull, p, L, xMid) {
     const heels = Array.from({ length: n }, (_, i) => Number((a + i * s).toFixed(6)));
     if (heels[heels.length - 1] < b - 1e-9) heels.push(b);
 
-    const params = { hull_id: hull.id, loading, water: ld.water, heels_deg: heels, trim: inp(trimF).value };
-    if (waveOn.checked) {
-      const wave = {};
-      for (const [f, k, label, required] of [[lamF, "length_m", "Wave length", true], [hwF, "height_m", "Wave height", true], [crestF, "crest_x_m", "Crest position", false]]) {
-        const rr = num(f, label, { required });
-        if ("err" in rr) return null;
-        if (rr.v !== null) wave[k] = rr.v;
-      }
-      params.wave = wave;
-    }
-    if (attOn.checked) {
-      const att = {};
-      for (const [f, k, label] of [[sinkF, "sinkage_m", "Sinkage"], [attTrimF, "trim_deg", "Trim"]]) {
-        const rr = num(f, label, { required: true });
-        if ("err" in rr) return null;
-        att[k] = rr.v;
-      }
-      params.attitude = att;
-    }
+    const params = { hull_id: hull.id, loading, water: ld.water, heels_deg: heels };
+    // The free surface again (the loading card read it): checked against the contract's bound.
+    const fields = [fsF, trimF, ...(waveOn.checked ? waveFields : []), ...(attOn.checked ? attFields : [])];
+    if (!readSchemaFields(params, fields)) return null;
     return { kind: "gz", params };
   }
 

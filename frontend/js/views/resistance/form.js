@@ -4,6 +4,7 @@ import { h, fmt, field, selectField, clearErrors, numVal, particulars, metadataK
 import { sectionsOf, displacementUnit, presetsOf } from "../../core/hull.js";
 import { fnToMps, mpsToFn, KNOT } from "../../core/units.js";
 import { loadingCard } from "../../forms/loading.js";
+import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
 import { MAX_SPEEDS, CASE_COLORS, SPEED_UNITS, uid, inp, num } from "./common.js";
 
 /** The preset to start with: the first that has a KG, else the first. */
@@ -19,7 +20,8 @@ function hullLength(hull) {
   return xs.length ? Math.max(...xs) - Math.min(...xs) : null;
 }
 
-export function buildForm(hull, library) {
+/** The form; ``schema`` is the resistance kind's params JSON Schema (GET /api/v1/kinds). */
+export function buildForm(hull, library, schema) {
   const p = particulars(hull);
   const L = hullLength(hull);
   const { unit: dispUnit, scale: dispScale } = displacementUnit(L);
@@ -43,17 +45,24 @@ export function buildForm(hull, library) {
     card.el);
 
   // Direct inputs, prefilled from what the hull tells (generator parameters, design loading).
+  // All but the displacement (shown in t or kg by the hull's size) are built from the kind's
+  // params schema; without a hull the contract requires LCG, VCG, beam and deadrise by a rule of
+  // its own. The values shown are the hull's, filled after building (the contract has none).
   const xs = sectionsOf(hull).map((s) => s.x);
   const xTransom = xs.length ? Math.min(...xs) : null;
   const hs = hull.hydrostatics && typeof hull.hydrostatics === "object" ? hull.hydrostatics : {};
   const pre0 = presets[defaultPreset(presets)] || {};
   const dDisp0 = isNum(pre0.displacement_kg) ? pre0.displacement_kg : isNum(hs.displacement_kg) ? hs.displacement_kg : null;
   const dispD = field({ label: "Displacement Δ", unit: dispUnit, name: "displacement_kg", id: "res-d-disp", field: "params.displacement_kg|params.cases.0.displacement_kg", min: 0, value: isNum(dDisp0) ? inputValue(dDisp0 / dispScale) : "" });
-  const lcgD = field({ label: "LCG from the transom", unit: "m", name: "lcg_m", id: "res-d-lcg", field: "params.lcg_m|params.cases.0.lcg_m", min: 0, value: isNum(hs.lcb_m) && isNum(xTransom) ? inputValue(hs.lcb_m - xTransom) : "", hint: "Forward of the transom, along the keel." });
-  const vcgD = field({ label: "VCG above the keel", unit: "m", name: "vcg_m", id: "res-d-vcg", field: "params.vcg_m|params.cases.0.vcg_m", min: 0, value: inputValue(KG0), placeholder: kgExample });
-  const beamD = field({ label: "Chine beam b", unit: "m", name: "chine_beam_m", id: "res-d-beam", field: "params.chine_beam_m|params.cases.0.chine_beam_m", min: 0, value: inputValue(gp.chine_beam_m) });
-  const betaD = field({ label: "Deadrise β", unit: "deg", name: "deadrise_deg", id: "res-d-deadrise", field: "params.deadrise_deg|params.cases.0.deadrise_deg", min: 0, value: inputValue(gp.deadrise_deg), hint: "At the LCG; Savitsky’s data: 0–30°." });
-  const lenD = field({ label: "Waterline length L", unit: "m", name: "length_m", id: "res-d-length", field: "params.length_m|params.cases.0.length_m", min: 0, value: inputValue(hs.lwl_m ?? L), hint: "For Froude numbers (needed with Fn speeds)." });
+  const craftField = (name, o) => schemaField(schema, name, { field: `params.${name}|params.cases.0.${name}`, ...o });
+  const lcgD = craftField("lcg_m", { id: "res-d-lcg", label: "LCG from the transom", required: true, hint: "Forward of the transom, along the keel." });
+  const vcgD = craftField("vcg_m", { id: "res-d-vcg", label: "VCG above the keel", required: true, placeholder: kgExample });
+  const beamD = craftField("chine_beam_m", { id: "res-d-beam", label: "Chine beam b", required: true });
+  const betaD = craftField("deadrise_deg", { id: "res-d-deadrise", label: "Deadrise β", required: true, hint: "At the LCG; Savitsky’s data: 0–30°." });
+  const lenD = craftField("length_m", { id: "res-d-length", label: "Waterline length L", hint: "For Froude numbers (needed with Fn speeds)." });
+  const craftFields = [lcgD, vcgD, beamD, betaD, lenD];
+  fillSchemaFields({ lcg_m: isNum(hs.lcb_m) && isNum(xTransom) ? hs.lcb_m - xTransom : null, vcg_m: KG0, chine_beam_m: gp.chine_beam_m,
+    deadrise_deg: gp.deadrise_deg, length_m: hs.lwl_m ?? L }, craftFields);
   const directBox = h("div", { class: "stack tight", id: "res-direct-inputs" },
     h("div", { class: "row" }, dispD, lcgD),
     h("div", { class: "row" }, vcgD, beamD),
@@ -80,17 +89,20 @@ export function buildForm(hull, library) {
     h("legend", {}, "Speeds"),
     h("div", { class: "row" }, unitF), speedGroup);
 
-  // --- propulsion and options
-  const epsF = field({ label: "Thrust angle ε", unit: "deg", name: "thrust_angle_deg", id: "res-thrust-angle", field: "params.thrust_angle_deg", value: "0", hint: "To the keel, bow up +." });
-  const fF = field({ label: "Thrust offset f", unit: "m", name: "thrust_offset_m", id: "res-thrust-offset", field: "params.thrust_offset_m", value: "0", hint: "Thrust line below G." });
-  const effF = field({ label: "Propulsive efficiency η", name: "efficiency", id: "res-eff", field: "params.efficiency", value: "0.7", min: 0, max: 1, hint: "P_D = P_E / η." });
-  const dcfF = field({ label: "Roughness allowance ΔCF", name: "roughness_allowance", id: "res-dcf", field: "params.roughness_allowance", value: "0.0004", min: 0, hint: "Added to the friction line." });
-  const frictionF = selectField({ label: "Friction line", name: "friction_line", id: "res-friction", field: "params.friction_line", options: [["ittc1957", "ITTC-1957"], ["schoenherr", "Schoenherr (ATTC)"]], value: "ittc1957" });
-  const sprayOn = h("input", { type: "checkbox", id: "res-spray", name: "whisker_spray" });
-  const sprayF = h("div", { class: "field check", "data-field": "params.whisker_spray" },
-    h("label", {}, sprayOn, "Whisker-spray drag"), h("div", { class: "hint" }, "Savitsky, DeLorme & Datla (2007)."));
-  const areaF = field({ label: "Frontal area (air)", unit: "m²", name: "frontal_area_m2", id: "res-frontal", field: "params.frontal_area_m2", min: 0, placeholder: "0: no air drag" });
-  const cdF = field({ label: "Air drag coefficient", name: "air_drag_coefficient", id: "res-cd-air", field: "params.air_drag_coefficient", min: 0, placeholder: "0.7" });
+  // --- propulsion and options, built from the kind's params schema; not the appendages (a list
+  // in the contract, one total drag area in the form)
+  const epsF = schemaField(schema, "thrust_angle_deg", { id: "res-thrust-angle", label: "Thrust angle ε", hint: "To the keel, bow up +." });
+  const fF = schemaField(schema, "thrust_offset_m", { id: "res-thrust-offset", label: "Thrust offset f", hint: "Thrust line below G." });
+  const effF = schemaField(schema, "efficiency", { id: "res-eff", label: "Propulsive efficiency η", hint: "P_D = P_E / η." });
+  const dcfF = schemaField(schema, "roughness_allowance", { id: "res-dcf", label: "Roughness allowance ΔCF", hint: "Added to the friction line." });
+  const frictionF = schemaField(schema, "friction_line", { id: "res-friction", label: "Friction line", choices: { ittc1957: "ITTC-1957", schoenherr: "Schoenherr (ATTC)" } });
+  const sprayF = schemaField(schema, "whisker_spray", { id: "res-spray", label: "Whisker-spray drag", hint: "Savitsky, DeLorme & Datla (2007)." });
+  const areaF = schemaField(schema, "frontal_area_m2", { id: "res-frontal", label: "Frontal area (air)", placeholder: "0: no air drag" });
+  const cdF = schemaField(schema, "air_drag_coefficient", { id: "res-cd-air", label: "Air drag coefficient", placeholder: "0.7" });
+  const optFields = [epsF, fF, effF, dcfF, frictionF, sprayF, areaF, cdF];
+  // A blank thrust line is the contract's default (along the keel through G): shown as 0.
+  const withThrust = (p) => ({ ...p, thrust_angle_deg: p.thrust_angle_deg ?? 0, thrust_offset_m: p.thrust_offset_m ?? 0 });
+  fillSchemaFields(withThrust({}), [epsF, fF]);
   const appF = field({ label: "Appendage drag area C_D·A", unit: "m²", name: "appendage_area", id: "res-app-area", field: "params.appendages", min: 0, placeholder: "0: none", hint: "Drag ½ρV²·C_D·A (shafts, rudders, struts)." });
   const dragMore = h("details", { class: "more", id: "res-more-drag" }, h("summary", {}, "Air and appendage drag"),
     h("div", { class: "row" }, areaF, cdF), h("div", { class: "row" }, appF));
@@ -262,24 +274,23 @@ export function buildForm(hull, library) {
       label0 = hull.name || `hull ${hull.id}`;
     } else {
       craft = {};
-      for (const [f, k, label, scale] of [[dispD, "displacement_kg", "Displacement", dispScale], [lcgD, "lcg_m", "LCG"], [vcgD, "vcg_m", "VCG"], [beamD, "chine_beam_m", "Chine beam"], [betaD, "deadrise_deg", "Deadrise"], [lenD, "length_m", "Length"]]) {
-        const r = num(f, label);
-        if ("err" in r) return null;
-        if (r.v !== null) craft[k] = r.v * (scale || 1); // missing inputs: the API names them
-      }
+      const r = num(dispD, "Displacement");
+      if ("err" in r) return null;
+      if (r.v !== null) craft.displacement_kg = r.v * dispScale; // missing: the API names it
       label0 = "Savitsky inputs";
     }
     const sp = speedList();
     if (sp.err) return bad(speedGroup, sp.err);
-    const body = { [SPEED_UNITS[inp(unitF).value].param]: sp.list, water, friction_line: inp(frictionF).value, whisker_spray: sprayOn.checked };
-    for (const [f, k, label] of [[epsF, "thrust_angle_deg", "Thrust angle"], [fF, "thrust_offset_m", "Thrust offset"], [effF, "efficiency", "Efficiency"], [dcfF, "roughness_allowance", "Roughness allowance"], [areaF, "frontal_area_m2", "Frontal area"], [cdF, "air_drag_coefficient", "Air drag coefficient"]]) {
-      const r = num(f, label);
-      if ("err" in r) return null;
-      if (r.v !== null) body[k] = r.v;
-    }
+    const body = { [SPEED_UNITS[inp(unitF).value].param]: sp.list, water };
     const ra = num(appF, "Appendage drag area");
     if ("err" in ra) return null;
     if (ra.v !== null && ra.v !== 0) body.appendages = [{ name: "appendages", drag_area_m2: ra.v }];
+    // Last, as ``bad`` clears every message: each field the contract refuses is marked at once.
+    const craftOk = modeDirect.checked ? readSchemaFields(craft, craftFields) : true;
+    if (!(readSchemaFields(body, optFields) && craftOk)) {
+      api_.revealErrors();
+      return null;
+    }
 
     if (!rows.length) return { kind: "resistance", params: { ...craft, ...body } };
     const used = new Set();
@@ -319,11 +330,7 @@ export function buildForm(hull, library) {
     } else if (isNum(c.displacement_kg)) {
       modeDirect.checked = true;
       inp(dispD).value = inputValue(c.displacement_kg / dispScale);
-      inp(lcgD).value = inputValue(c.lcg_m);
-      inp(vcgD).value = inputValue(c.vcg_m);
-      inp(beamD).value = inputValue(c.chine_beam_m);
-      inp(betaD).value = inputValue(c.deadrise_deg);
-      inp(lenD).value = inputValue(c.length_m);
+      fillSchemaFields(c, craftFields);
     }
     syncMode();
   }
@@ -364,19 +371,9 @@ export function buildForm(hull, library) {
         inp(toF).value = inputValue(lst[lst.length - 1]);
         inp(stepF).value = lst.length > 1 ? inputValue(Number((lst[1] - lst[0]).toPrecision(6))) : inp(stepF).value;
       }
-      const set = (f, v) => {
-        if (v !== null && v !== undefined) inp(f).value = inputValue(v);
-      };
-      set(epsF, params.thrust_angle_deg ?? 0);
-      set(fF, params.thrust_offset_m ?? 0);
-      set(effF, params.efficiency);
-      set(dcfF, params.roughness_allowance);
-      inp(areaF).value = inputValue(params.frontal_area_m2);
-      inp(cdF).value = inputValue(params.air_drag_coefficient);
+      fillSchemaFields(withThrust(params), optFields);
       const apps = Array.isArray(params.appendages) ? params.appendages : [];
       inp(appF).value = apps.length ? inputValue(apps.reduce((s, a) => s + (a.drag_area_m2 || 0), 0)) : "";
-      if (params.friction_line) inp(frictionF).value = params.friction_line;
-      sprayOn.checked = !!params.whisker_spray;
       rows.splice(0).forEach((r) => r.el.remove());
       if (cases) {
         for (const c of cases.slice(1)) {

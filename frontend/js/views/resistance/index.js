@@ -12,20 +12,22 @@ import { api, asList } from "../../core/api.js";
 import { h, placeholderCard } from "../../core/ui.js";
 import { jobRunner, progressBox } from "../../core/jobs.js";
 import { hullCrumbs, analysisPage } from "../../core/hull.js";
+import { kindSchemas } from "../../forms/schema.js";
 import { buildForm } from "./form.js";
 import { renderResult } from "./result.js";
 
 export const NAME = "resistance";
 
 export async function render(root, params, ctx) {
-  const [hull, library] = await Promise.all([
+  const [hull, library, schemas] = await Promise.all([
     api.getHull(params.id),
     api.listHulls().then((b) => asList(b, "hulls")).catch(() => []),
+    kindSchemas(),
   ]);
   if (!ctx.isCurrent()) return null;
   hullCrumbs(ctx, hull, "Resistance");
 
-  const form = buildForm(hull, library);
+  const form = buildForm(hull, library, schemas.resistance);
   const results = h("div", { id: "res-results", class: "stack" },
     placeholderCard("No result yet", "Set the loading and the speeds and press “Compute resistance”. Savitsky’s (1964) planing method "
       + "runs on the worker; its progress appears here. For a hull, KG is needed (the centre of gravity above the keel)."));

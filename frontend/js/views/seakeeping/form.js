@@ -3,10 +3,15 @@
 
 import { h, fmt, field, selectField, clearErrors, numVal, inputValue, isNum, busyOf, addRemovableRow, fieldErrors } from "../../core/ui.js";
 import { loadingCard } from "../../forms/loading.js";
+import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
 import { fnToMps, mpsToFn, waveLength, waveOmega, lengthFrequency, KNOT } from "../../core/units.js";
 import { MAX_SPEEDS, MAX_OMEGAS, MAX_POINTS, MAX_GRID, HEADINGS, SEA_PRESETS, SPECTRA, SPEED_UNITS, inp, r3, parseList, num } from "./common.js";
 
-export function buildForm(hull, geo) {
+/** The form; ``schemas`` holds the params JSON Schemas of the kinds "rao" and "msi" (GET /api/v1/kinds).
+ * Their scalar parameters are built from them (units, bounds, defaults, choices); the loading card,
+ * the lists (speeds, headings, frequencies, deck points), the MSI speed (with its unit) and what
+ * the contract says nothing about (the grid's extent, JONSWAP's γ) are the view's own. */
+export function buildForm(hull, geo, schemas) {
   const { L, B, D } = geo;
   const wn = isNum(L) && L > 0 ? lengthFrequency(L) : 1;
 
@@ -46,10 +51,10 @@ export function buildForm(hull, geo) {
   const freqHint = h("div", { class: "hint", id: "sk-freq-hint" });
   const freqF = h("div", { class: "field group", id: "sk-freq", "data-field": "params.omega_range|params.omegas_radps" },
     h("div", { class: "row three" }, fMinF, fMaxF, fNF), freqHint);
-  const engineF = selectField({ label: "Engine", name: "engine", id: "sk-engine", field: "params.engine",
-    options: [["strip", "Strip theory (STF)"], ["bem", "BEM (Capytaine), U = 0"]], value: "strip",
-    hint: "STF at any speed and heading; BEM at zero speed only." });
-  const ampF = field({ label: "Wave amplitude for roll damping", unit: "m", name: "wave_amplitude_m", id: "sk-wave-amp", field: "params.wave_amplitude_m", min: 0, placeholder: "engine default", hint: "Ikeda’s viscous roll damping is linearised at this amplitude." });
+  const engineF = schemaField(schemas.rao, "engine", { id: "sk-engine", label: "Engine",
+    choices: { strip: "Strip theory (STF)", bem: "BEM (Capytaine), U = 0" }, hint: "STF at any speed and heading; BEM at zero speed only." });
+  const ampF = schemaField(schemas.rao, "wave_amplitude_m", { id: "sk-wave-amp", label: "Wave amplitude for roll damping", placeholder: "engine default", hint: "Ikeda’s viscous roll damping is linearised at this amplitude." });
+  const raoFields = [engineF, ampF];
   const raoSubmit = h("button", { type: "submit", class: "btn primary", id: "sk-rao-submit", "data-kind": "rao" }, "Compute RAOs");
   const raoSet = h("fieldset", { class: "sub-fieldset", id: "sk-rao-set" },
     h("legend", {}, "Regular waves: RAOs"),
@@ -71,9 +76,12 @@ export function buildForm(hull, geo) {
     options: [...seaPresets.map((s) => [s.id, s.name]), ["", "— custom —"]], value: seaPresets[0].id });
   const seaNote = h("div", { class: "hint", id: "sk-sea-note" });
   seaPresetF.append(seaNote);
-  const spectrumF = selectField({ label: "Spectrum", name: "spectrum", id: "sk-spectrum", field: "params.sea.spectrum|params.sea", options: SPECTRA, value: "jonswap" });
-  const hsF = field({ label: "Hs", unit: "m", name: "Hs_m", id: "sk-hs", field: "params.sea.Hs_m", min: 0 });
-  const tpF = field({ label: "Tp peak period", unit: "s", name: "Tp_s", id: "sk-tp", field: "params.sea.Tp_s", min: 0 });
+  const msi = schemas.msi;
+  const spectrumF = schemaField(msi, "sea.spectrum", { id: "sk-spectrum", label: "Spectrum", field: "params.sea.spectrum|params.sea", choices: Object.fromEntries(SPECTRA) });
+  const hsF = schemaField(msi, "sea.Hs_m", { id: "sk-hs", label: "Hs" });
+  // The contract takes one of Tp, Tz and T1 (a rule of its own); the form offers Tp.
+  const tpF = schemaField(msi, "sea.Tp_s", { id: "sk-tp", label: "Tp peak period", required: true });
+  // γ is a number or "dnv" in the contract, with no bound there (the spectrum refuses γ < 1): the view's own field.
   const gammaF = field({ label: "γ peak shape", name: "gamma", id: "sk-gamma", field: "params.sea.gamma", min: 1, value: "3.3" });
   const msiSpeedF = field({ label: "Speed", name: "speed", id: "sk-msi-speed", field: "params.speed_mps", value: "0.2", min: 0 });
   const msiUnitSel = h("select", { id: "sk-msi-speed-unit", "aria-label": "Speed unit" }, Object.entries(SPEED_UNITS).map(([k, u]) => h("option", { value: k, selected: k === "fr" }, u.short)));
@@ -83,9 +91,10 @@ export function buildForm(hull, geo) {
   withUnit.append(msiSpeedIn, msiUnitSel);
   const msiSpeedHint = h("div", { class: "hint", id: "sk-msi-speed-hint" });
   msiSpeedF.append(msiSpeedHint);
-  const msiHeadingF = field({ label: "Heading", unit: "deg", name: "heading_deg", id: "sk-msi-heading", field: "params.heading_deg", value: "180", min: 0, max: 360, hint: "180 head, 90 beam, 0 following" });
-  const exposureF = field({ label: "Exposure", unit: "h", name: "exposure_h", id: "sk-exposure", field: "params.exposure_h|params.msi_model", value: "2", min: 0, hint: "2 h: O’Hanlon & McCauley; else McCauley (1976)." });
-  const regAmpF = field({ label: "Regular-wave amplitude ζa", unit: "m", name: "regular_wave_amplitude_m", id: "sk-reg-amp", field: "params.regular_wave_amplitude_m", value: "0.05", min: 0, hint: "For the per-frequency curves; seed 002: 10 cm height." });
+  const msiHeadingF = schemaField(msi, "heading_deg", { id: "sk-msi-heading", label: "Heading", hint: "180 head, 90 beam, 0 following" });
+  const exposureF = schemaField(msi, "exposure_h", { id: "sk-exposure", label: "Exposure", field: "params.exposure_h|params.msi_model", hint: "2 h: O’Hanlon & McCauley; else McCauley (1976)." });
+  const regAmpF = schemaField(msi, "regular_wave_amplitude_m", { id: "sk-reg-amp", label: "Regular-wave amplitude ζa", hint: "For the per-frequency curves; seed 002: 10 cm height." });
+  const msiFields = [spectrumF, hsF, tpF, msiHeadingF, exposureF, regAmpF];
 
   const pointsBody = h("tbody", {});
   const pointsTable = h("table", { class: "data points-table", id: "sk-points" },
@@ -134,11 +143,16 @@ export function buildForm(hull, geo) {
   const halfB = isNum(B) ? B / 2 : 0;
   const gx0 = field({ label: "x from", unit: "m", name: "x_min", id: "sk-grid-xmin", field: "params.grid.x_min", value: inputValue(r3(geo.xMin + 0.02 * span)) });
   const gx1 = field({ label: "x to", unit: "m", name: "x_max", id: "sk-grid-xmax", field: "params.grid.x_max", value: inputValue(r3(geo.xMax - 0.02 * span)) });
-  const gnx = field({ label: "nx", name: "nx", id: "sk-grid-nx", field: "params.grid.nx", value: "25", min: 2, max: 100, step: "1" });
+  const gnx = schemaField(msi, "grid.nx", { id: "sk-grid-nx", label: "nx" });
   const gy0 = field({ label: "y from", unit: "m", name: "y_min", id: "sk-grid-ymin", field: "params.grid.y_min", value: inputValue(r3(-halfB)) });
   const gy1 = field({ label: "y to", unit: "m", name: "y_max", id: "sk-grid-ymax", field: "params.grid.y_max", value: inputValue(r3(halfB)) });
-  const gny = field({ label: "ny", name: "ny", id: "sk-grid-ny", field: "params.grid.ny", value: "7", min: 1, max: 100, step: "1" });
-  const gz = field({ label: "deck height z", unit: "m", name: "grid_z", id: "sk-grid-z", field: "params.grid.z_m", value: inputValue(D) });
+  const gny = schemaField(msi, "grid.ny", { id: "sk-grid-ny", label: "ny" });
+  const gz = schemaField(msi, "grid.z_m", { id: "sk-grid-z", label: "deck height z" });
+  // The grid's extent (x/y from, to above) has no unit, bound or default in the contract: the
+  // view's own fields. Its size and height come from the contract, filled with the view's values:
+  // 25 × 7 points (the contract has none) on the deck (the contract's z default 0 is the baseline).
+  fillSchemaFields({ grid: { nx: 25, ny: 7, z_m: D } }, [gnx, gny, gz]);
+  const gridFields = [gnx, gny, gz];
   const gridSet = h("fieldset", { class: "sub-fieldset inner", id: "sk-grid", "data-field": "params.grid" },
     h("legend", {}, h("label", {}, gridOn, "Deck grid for the heat map")),
     h("div", { class: "collapsible" },
@@ -338,10 +352,11 @@ export function buildForm(hull, geo) {
     if (!headings.length) return bad(headingsF, "Headings: tick at least one (or type one)");
     const fr = omegaRange();
     if (fr.err) return bad(freqF, fr.err);
-    const params = { hull_id: hull.id, loading: ld.loading, water: ld.water, speeds_mps: sp.list, headings_deg: headings, omega_range: fr.range, engine: inp(engineF).value };
-    const a = numOf(ampF, "Wave amplitude");
-    if ("err" in a) return null;
-    if (a.v !== null) params.wave_amplitude_m = a.v;
+    const params = { hull_id: hull.id, loading: ld.loading, water: ld.water, speeds_mps: sp.list, headings_deg: headings, omega_range: fr.range };
+    if (!readSchemaFields(params, raoFields)) {
+      api_.revealErrors();
+      return null;
+    }
     return { kind: "rao", params };
   }
   function collectMsi() {
@@ -349,10 +364,10 @@ export function buildForm(hull, geo) {
     const ld = collectLoading();
     if (!ld) return null;
     const sea = { spectrum: inp(spectrumF).value };
-    for (const [f, k, label] of [[hsF, "Hs_m", "Hs"], [tpF, "Tp_s", "Tp"], ...(sea.spectrum === "jonswap" ? [[gammaF, "gamma", "γ"]] : [])]) {
-      const r = numOf(f, label);
+    if (sea.spectrum === "jonswap") {
+      const r = numOf(gammaF, "γ");
       if ("err" in r) return null;
-      if (r.v !== null) sea[k] = r.v;
+      if (r.v !== null) sea.gamma = r.v;
     }
     const params = { hull_id: hull.id, loading: ld.loading, water: ld.water, sea };
     const sp = numOf(msiSpeedF, "Speed");
@@ -360,11 +375,6 @@ export function buildForm(hull, geo) {
     if (sp.v !== null) {
       if (sp.v < 0) return bad(msiSpeedF, "Speed must not be negative");
       params.speed_mps = Number(toMps(sp.v, msiUnitSel.value).toPrecision(10));
-    }
-    for (const [f, k, label] of [[msiHeadingF, "heading_deg", "Heading"], [exposureF, "exposure_h", "Exposure"], [regAmpF, "regular_wave_amplitude_m", "Regular-wave amplitude"]]) {
-      const r = numOf(f, label);
-      if ("err" in r) return null;
-      if (r.v !== null) params[k] = r.v;
     }
     params.points = [];
     for (const [i, r] of pointRows.entries()) {
@@ -380,12 +390,17 @@ export function buildForm(hull, geo) {
     }
     if (gridOn.checked) {
       const grid = {};
-      for (const [f, k] of [[gx0, "x_min"], [gx1, "x_max"], [gnx, "nx"], [gy0, "y_min"], [gy1, "y_max"], [gny, "ny"], [gz, "z_m"]]) {
+      for (const [f, k] of [[gx0, "x_min"], [gx1, "x_max"], [gy0, "y_min"], [gy1, "y_max"]]) {
         const r = numOf(f, `grid ${k}`);
         if ("err" in r) return null;
         if (r.v !== null) grid[k] = r.v;
       }
       params.grid = grid;
+    }
+    // Last, as ``bad`` clears every message: each field the contract refuses is marked at once.
+    if (!readSchemaFields(params, [...msiFields, ...(gridOn.checked ? gridFields : [])])) {
+      api_.revealErrors();
+      return null;
     }
     return { kind: "msi", params };
   }
@@ -418,8 +433,7 @@ export function buildForm(hull, geo) {
       inp(fMaxF).value = inputValue(Number(w[1].toPrecision(4)));
       inp(fNF).value = String(w[2]);
     }
-    if (params.engine) inp(engineF).value = params.engine;
-    inp(ampF).value = inputValue(params.wave_amplitude_m);
+    fillSchemaFields(params, raoFields);
     updateSpeedHint();
     updateFreqHint();
   }
@@ -429,21 +443,17 @@ export function buildForm(hull, geo) {
     const preset = seaPresets.find((s) => Object.entries(s.sea).every(([k, v]) => sea[k] === v) && Object.keys(sea).every((k) => k in s.sea));
     inp(seaPresetF).value = preset ? preset.id : "";
     seaNote.textContent = preset ? preset.note : "";
-    if (sea.spectrum) inp(spectrumF).value = sea.spectrum;
-    inp(hsF).value = inputValue(sea.Hs_m);
-    inp(tpF).value = inputValue(sea.Tp_s);
+    fillSchemaFields(params, msiFields);
     if (isNum(sea.gamma)) inp(gammaF).value = inputValue(sea.gamma);
     syncSea();
     msiSpeedIn.value = isNum(params.speed_mps) ? speedText([params.speed_mps], msiUnitSel.value) : "0";
-    inp(msiHeadingF).value = inputValue(params.heading_deg ?? 180);
-    inp(exposureF).value = inputValue(params.exposure_h ?? 2);
-    inp(regAmpF).value = inputValue(params.regular_wave_amplitude_m ?? 0.05);
     pointRows.splice(0).forEach((r) => r.tr.remove());
     (Array.isArray(params.points) ? params.points : []).forEach((p) => addRow(p));
     gridOn.checked = !!params.grid;
     if (params.grid) {
       const g = params.grid;
-      for (const [f, k] of [[gx0, "x_min"], [gx1, "x_max"], [gnx, "nx"], [gy0, "y_min"], [gy1, "y_max"], [gny, "ny"], [gz, "z_m"]]) inp(f).value = inputValue(g[k]);
+      for (const [f, k] of [[gx0, "x_min"], [gx1, "x_max"], [gy0, "y_min"], [gy1, "y_max"]]) inp(f).value = inputValue(g[k]);
+      fillSchemaFields(params, gridFields);
     }
     syncGrid();
     updateSpeedHint();

@@ -16,6 +16,7 @@ import { h, fmt, isNum, placeholderCard } from "../../core/ui.js";
 import { renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
 import { jobRunner, progressBox } from "../../core/jobs.js";
 import { openHull, analysisPage } from "../../core/hull.js";
+import { kindSchemas } from "../../forms/schema.js";
 import { geometry, halfBreadthsAt, arr, num } from "./common.js";
 import { buildForm } from "./form.js";
 import { fmtPct, renderMsi } from "./msi.js";
@@ -24,10 +25,10 @@ import { renderRao } from "./rao.js";
 export const NAME = "seakeeping";
 
 export async function render(root, params, ctx) {
-  const hull = await openHull(ctx, params.id, "Seakeeping");
+  const [hull, schemas] = await Promise.all([openHull(ctx, params.id, "Seakeeping"), kindSchemas()]);
   if (!hull) return null;
   const geo = geometry(hull);
-  const form = buildForm(hull, geo);
+  const form = buildForm(hull, geo, schemas);
 
   const raoResults = h("div", { id: "sk-rao-results", class: "stack" },
     placeholderCard("No RAOs yet", "Set the loading (with the radii of gyration kxx and kyy), the speeds, headings and wave frequencies, "
