@@ -1,7 +1,8 @@
 """The deployment stack without Docker: PostgreSQL + Redis on loopback, a worker subprocess.
 
-Runs when the Debian ``postgresql`` and ``redis-server`` binaries are installed (CI installs
-them); each server gets a temporary directory and a free port and is stopped afterwards.
+Needs the Debian ``postgresql`` and ``redis-server`` binaries (``.ci/run`` installs them); without
+them the fixtures fail, saying what to install. Each server gets a temporary directory and a free
+port and is stopped afterwards.
 """
 
 from __future__ import annotations
@@ -22,7 +23,6 @@ from hullab.api.main import create_app
 from hullab.config import Settings
 
 from tests.conftest import wait_for_job, worker_subprocess
-from tests.optional import pg_bin, require_pg_redis_module
 
 pytestmark = pytest.mark.worker
 
@@ -44,13 +44,25 @@ def _wait_for_port(port: int, timeout_s: float = 30.0) -> None:
     raise AssertionError(f"nothing listening on port {port}")
 
 
-require_pg_redis_module()
+def pg_bin(name: str) -> str | None:
+    """A PostgreSQL server binary: Debian's newest /usr/lib/postgresql/N/bin, else on PATH."""
+    found = sorted(Path("/usr/lib/postgresql").glob(f"*/bin/{name}"))
+    return str(found[-1]) if found else shutil.which(name)
+
+
 INITDB, PG_CTL, REDIS = pg_bin("initdb"), pg_bin("pg_ctl"), shutil.which("redis-server")
+
+
+def _need(binary: str | None, what: str) -> str:
+    if binary is None:
+        pytest.fail(f"{what} is not installed: apt-get install postgresql redis-server (.ci/run does)", pytrace=False)
+    return binary
 
 
 @pytest.fixture
 def postgres_url():
     """A throw-away cluster. PostgreSQL refuses to run as root, so as root use the postgres user."""
+    _need(INITDB and PG_CTL, "PostgreSQL (initdb, pg_ctl)")
     as_root = os.geteuid() == 0
     run_as = ["runuser", "-u", "postgres", "--"] if as_root else []
     # Not under tmp_path: pytest's root-owned 0700 tmp dirs are not traversable by "postgres".
@@ -74,6 +86,7 @@ def postgres_url():
 
 @pytest.fixture
 def redis_url(tmp_path):
+    _need(REDIS, "redis-server")
     port = _free_port()
     process = subprocess.Popen([REDIS, "--port", str(port), "--bind", "127.0.0.1", "--save", "",
                                 "--appendonly", "no", "--dir", str(tmp_path)],

@@ -12,7 +12,6 @@ from hullab.physics.hull.generators import wigley1
 
 from tests.api.helpers import assert_params_refused, mutated, run_job, submit_job, wait_succeeded
 from tests.conftest import store_hull
-from tests.optional import requires_bem
 
 G = 9.80665
 L = 3.0
@@ -134,7 +133,6 @@ def test_roll_module_is_used_when_present(client, wigley_id, monkeypatch):
     assert (bk["length_m"] if isinstance(bk, dict) else bk.length_m) == 0.9
 
 
-@requires_bem
 def test_bem_engine_close_to_strip_at_zero_speed(client, wigley_id):
     """Engine bem against strip at Fn 0 on Wigley I, lambda/L 0.75-20: amplitudes within 0.10
     on the RAO scale whose long-wave value is 1 (tests/physics/test_strip_theory.py), and the

@@ -1,20 +1,16 @@
 """The optional Capytaine BEM engine on Wigley I (Journée 1992 model: L 3 m, B 0.3 m, T 0.1875 m).
 
-Needs the `bem` extra (Capytaine); scripts/test.sh installs it, so CI runs these.
+Needs the `bem` extra (Capytaine), which scripts/test.sh installs; without it these fail, saying so.
 """
-
 
 import numpy as np
 import pytest
-from tests.optional import require_bem_module
 
-require_bem_module()
-
-from hullab.physics.constants import G, RHO_FRESH  # noqa: E402
-from hullab.physics.hull.generators import wigley1  # noqa: E402
-from hullab.physics.hydrostatics import hydrostatics  # noqa: E402
-from hullab.physics.loading import Loading  # noqa: E402
-from hullab.physics.seakeeping.bem import bem_raos  # noqa: E402
+from hullab.physics.constants import G, RHO_FRESH
+from hullab.physics.hull.generators import wigley1
+from hullab.physics.hydrostatics import hydrostatics
+from hullab.physics.loading import Loading
+from hullab.physics.seakeeping.bem import bem_raos
 
 
 @pytest.fixture(scope="module")

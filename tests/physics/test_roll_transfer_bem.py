@@ -16,9 +16,6 @@ import pytest
 from hullab.physics.hull.generators import box
 from hullab.physics.seakeeping.roll import _transfer
 from hullab.physics.seakeeping.sections import hull_section_coefficients
-from tests.optional import require_bem_module
-
-require_bem_module()
 
 L, B, T, Z_R, W, RHO = 40.0, 6.0, 1.5, 2.0, 1.0, 1025.0
 

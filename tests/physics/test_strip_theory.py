@@ -10,7 +10,6 @@ from hullab.physics.constants import G
 from hullab.physics.hull.generators import wigley1
 from hullab.physics.loading import Loading
 from hullab.physics.seakeeping.strip_theory import heave_pitch_raos
-from tests.optional import requires_bem
 
 L = 3.0
 LOADING = Loading(KG_m=0.17, draft_m=0.1875, kxx_m=0.105, kyy_m=0.75, water="fresh")
@@ -52,7 +51,6 @@ def test_encounter_frequency_and_bad_input(hull):
         heave_pitch_raos(hull, LOADING, w, -1.0)
 
 
-@requires_bem
 def test_zero_speed_against_capytaine(hull):
     """Issue 4: Wigley I at Fn 0, head seas, lambda/L 0.5-2: strip theory within 10 % of the
     BEM solution (Capytaine, same hull and inertia), taken as 0.10 on the RAO scale whose
@@ -68,7 +66,6 @@ def test_zero_speed_against_capytaine(hull):
     np.testing.assert_allclose(np.abs(strip.pitch), np.abs(bem.rao["pitch"][0]), atol=0.10)
 
 
-@requires_bem
 def test_speed_trend_at_froude_0_3(hull):
     """Forward speed (issue 4: the speed trend at Fn 0.2-0.3): at Fn 0.3 in head seas the heave
     and pitch resonance moves to lambda/L ~ 1.25 with peaks far above 1, as in Capytaine's

@@ -29,10 +29,7 @@ from tests.conftest import box_hull
 from tests.fanout_kind_for_tests import COMBINE_CALLS, expected_sum
 from tests.worker.test_real_worker import embedded, poll_job  # noqa: F401  (fixture)
 
-from tests.optional import HAVE_PG_REDIS, ON_CI, requires_pg_redis
-
-if HAVE_PG_REDIS or ON_CI:  # under CI a missing binary fails the import, loudly
-    from tests.api.test_postgres_redis import postgres_url, redis_url  # noqa: F401  (fixtures)
+from tests.api.test_postgres_redis import postgres_url, redis_url  # noqa: F401  (fixtures)
 
 KIND = "test_sum_squares"
 
@@ -321,7 +318,6 @@ def test_concurrent_duplicate_part_tasks_combine_exactly_once_sqlite(db):
     _race_all_parts_twice(db, 24)
 
 
-@requires_pg_redis
 def test_concurrent_duplicate_part_tasks_combine_exactly_once_postgres(request):
     """The same race on PostgreSQL (READ COMMITTED, row locks instead of SQLite's single writer)."""
     database = Database(request.getfixturevalue("postgres_url"))
@@ -364,7 +360,6 @@ def test_fanned_out_job_on_a_prefork_worker_with_concurrency_2(embedded, tmp_pat
 
 
 @pytest.mark.worker
-@requires_pg_redis
 def test_fanned_out_job_on_postgres_and_redis(request, tmp_path):
     """The deployment stack: job rows in PostgreSQL, messages in Redis, a prefork worker with
     concurrency 2. Fails if fan-out depends on the SQLite broker or on SQLite's locking."""
