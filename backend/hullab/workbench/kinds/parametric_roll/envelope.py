@@ -162,23 +162,24 @@ def _band_noise_std(t: np.ndarray, y: np.ndarray, w0: float, white_std: float) -
     frequency w0: coloured (AR(1)) noise holds more there than above 4 w0, where it is measured.
     White noise (rho ~ 0) gives ``white_std`` back. Without this, the noise floor of a decayed
     record's envelope in AR(1) noise at 0.9 exceeds the model's and reads as a missing effect."""
-    return white_std * math.sqrt(_ar1_excess(t, y, w0, white_std, w0))
+    return white_std * math.sqrt(_ar1_excess(t, y, w0, white_std, (w0,))[0])
 
 
-def _ar1_excess(t: np.ndarray, y: np.ndarray, w0: float, white_std: float, w: float) -> float:
-    """The noise power at frequency ``w`` over the level above 4 w0 where ``white_std`` is
-    measured, by the AR(1) spectral shape 1 / (1 - 2 rho cos(w dt) + rho^2) fitted (rho on a
-    grid, least squares in log) to the median Hann periodogram in bins above 4 w0; 1 when the
-    record does not reach that band well enough to tell."""
+def _ar1_excess(t: np.ndarray, y: np.ndarray, w0: float, white_std: float, w: tuple[float, ...]) -> tuple[float, ...]:
+    """The noise power at each frequency of ``w`` over the level above 4 w0 where ``white_std``
+    is measured, by the AR(1) spectral shape 1 / (1 - 2 rho cos(w dt) + rho^2) fitted (rho on a
+    grid, least squares in log) to the median Hann periodogram in bins above 4 w0 (one fit for
+    all of them); 1 when the record does not reach that band well enough to tell."""
+    ones = tuple(1.0 for _ in w)
     if not white_std > 0:
-        return 1.0
+        return ones
     n = y.size
     dt = float(np.median(np.diff(t)))
     spec = np.abs(np.fft.rfft((y - y.mean()) * np.hanning(n))) ** 2
     ws = 2 * math.pi * np.fft.rfftfreq(n, dt)
     high = ws > 4 * w0
     if high.sum() < 64:
-        return 1.0
+        return ones
     edges = np.geomspace(4 * w0, ws[-1] * (1 + 1e-9), 9)
     centres, levels = [], []
     for lo, hi in zip(edges[:-1], edges[1:]):
@@ -187,7 +188,7 @@ def _ar1_excess(t: np.ndarray, y: np.ndarray, w0: float, white_std: float, w: fl
             centres.append(float(np.sqrt(lo * hi)))
             levels.append(float(np.log(np.median(spec[sel]))))
     if len(centres) < 4:
-        return 1.0
+        return ones
     wc, lv = np.array(centres), np.array(levels)
 
     def shape(rho: float, ww):
@@ -198,7 +199,7 @@ def _ar1_excess(t: np.ndarray, y: np.ndarray, w0: float, white_std: float, w: fl
     rho = float(rhos[int(np.argmin(cost))])
     # level of the band median the white estimate used, relative to the spectrum at w
     band = float(np.median(np.exp(shape(rho, ws[high]))))
-    return math.exp(float(shape(rho, np.array([w]))[0])) / band
+    return tuple(float(v) / band for v in np.exp(shape(rho, np.asarray(w, dtype=float))))
 
 
 def _mean_weight(env: _EnvelopeOperator, amp: np.ndarray, ref: float, noise_std: float, w_raw: np.ndarray,

@@ -21,7 +21,6 @@ from .envelope import (
     COMPRESSION,
     _alternate,
     _ar1_excess,
-    _band_noise_std,
     _compress,
     _demodulate,
     _EnvelopeOperator,
@@ -152,10 +151,12 @@ class ParametricRollModel(KindModel):
         # A record that ends in the noise: leave out the part after the roll has decayed below
         # TRIM x the band noise for good (it carries no information, and the BIC would count it).
         noise_white = _noise_std(t_raw, y_raw, w0)
-        noise = _band_noise_std(t_raw, y_raw, w0, noise_white)  # what the envelope sees near w0
-        # the mean heel's noise excess from the whole record (the part left out below is noise
-        # only): a short kept part cannot resolve frequencies near zero, and would pass for white
-        mean_excess = _ar1_excess(t_raw, y_raw, w0, noise_white, 0.0)
+        # The noise the envelope sees near w0 (coloured noise holds more there than above 4 w0,
+        # where noise_white is measured), and the mean heel's noise excess near zero frequency,
+        # both from the whole record (the part left out below is noise only: a short kept part
+        # cannot resolve frequencies near zero, and would pass for white).
+        excess_w0, mean_excess = _ar1_excess(t_raw, y_raw, w0, noise_white, (w0, 0.0))
+        noise = noise_white * math.sqrt(excess_w0)
         keep = _informative_length(y_fit, dt, w0, noise)
         if keep < t_fit.size:
             warnings.append(f"the roll is at the noise level after t = {t_fit[keep - 1]:.4g} s: the last "
