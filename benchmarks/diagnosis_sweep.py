@@ -3,7 +3,9 @@
 Noise-only controls and cases with one or two hidden effects of random magnitude, over the kinds
 and hulls of :mod:`hullab.workbench.selfcheck`, white and coloured (AR(1)) noise. Each
 case follows the recommendations from the base model (:func:`follow_recommendations`, the
-shared ``diagnose()``). Hidden cases whose effects leave the base model less misfit to the
+shared ``diagnose()``); where a verdict says its candidates cannot be told apart and names an
+effect that can be measured directly (``measure_apart``), the case takes that measurement on the
+truth (5 % error) and follows them again (:func:`hullab.workbench.selfcheck.run_case`). Hidden cases whose effects leave the base model less misfit to the
 noise-free truth than the noise deviation (RMS) are listed as faint and not counted. Prints the confusion table: controls
 clean, hidden effects found in the final model (or offered as a just-as-good alternative), a
 wrong effect in the final model, and one added on a confident verdict (missing_effect, not one
@@ -36,7 +38,7 @@ def main() -> None:
     t0 = time.perf_counter()
     faint = 0
     rows = defaultdict(lambda: {"n": 0, "clean": 0, "found": 0, "offered": 0, "wrong": 0, "confident": 0,
-                                "separable": 0, "sep_found": 0, "sep_wrong": 0})
+                                "separable": 0, "sep_found": 0, "sep_wrong": 0, "measured": 0})
     for case in control_cases(args.controls, args.seed) + hidden_cases(args.hidden, args.seed):
         o = run_case(case)
         if not o.control and not o.detectable:
@@ -51,13 +53,15 @@ def main() -> None:
         r["offered"] += (not o.control) and (o.found or o.offered)
         r["wrong"] += bool(o.wrong)
         r["confident"] += bool(o.confident_wrong)
+        r["measured"] += bool(o.measured)
         if not o.control and o.separable:
             r["separable"] += 1
             r["sep_found"] += o.found
             r["sep_wrong"] += bool(o.wrong)
         if not o.control and not (o.found or o.offered) or o.wrong:
             print(f"  miss: {case.kind} {case.hull} hidden {sorted(case.hidden)} noise {case.noise_relative:.3f} "
-                  f"rho {case.noise_correlation} separability {o.separability:.2f} -> {o.final}")
+                  f"rho {case.noise_correlation} separability {o.separability:.2f} -> {o.final}"
+                  + (f" (measured apart: {', '.join(o.measured)})" if o.measured else ""))
     print(f"\n{'kind':14s} {'cases':8s} {'n':>4s} {'clean':>6s} {'found':>6s} {'found|alt':>9s} {'wrong':>6s} "
           f"{'confident wrong':>15s} {'separable':>9s} {'found':>6s} {'wrong':>6s}")
     total = defaultdict(int)
@@ -75,7 +79,8 @@ def main() -> None:
                   f"{100 * total[(what, 'found')] / n:.0f} % (target >= 90 %); with just-as-good alternatives "
                   f"{100 * total[(what, 'offered')] / n:.0f} %; a wrong effect in {total[(what, 'wrong')]}/{n} = "
                   f"{100 * total[(what, 'wrong')] / n:.0f} % (target <= 5 %), added on a confident verdict in "
-                  f"{total[(what, 'confident')]}/{n} = {100 * total[(what, 'confident')] / n:.0f} %")
+                  f"{total[(what, 'confident')]}/{n} = {100 * total[(what, 'confident')] / n:.0f} %; "
+                  f"{total[(what, 'measured')]} took a measurement apart")
             ns = total[(what, "separable")] or 1
             print(f"over the {total[(what, 'separable')]} separable cases: in the final model "
                   f"{total[(what, 'sep_found')]}/{ns} = {100 * total[(what, 'sep_found')] / ns:.0f} % (target >= 90 %), "

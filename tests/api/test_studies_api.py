@@ -486,3 +486,47 @@ def test_roll_study_iterations_carry_gm_and_the_dry_roll_period(client, stored_h
     p = client.get(f"/api/v1/studies/{study.json()['id']}").json()["iterations"][0]["particulars"]
     assert p["GM_m"] == pytest.approx(0.25 + 4.0 / 6.0 - 0.4, rel=1e-6)
     assert p["dry_roll_period_s"] == pytest.approx(2 * math.pi * 0.7 / math.sqrt(9.80665 * p["GM_m"]), rel=1e-9)
+
+
+# ---- effects measured apart (issue 10, part 5) -----------------------------------------------------
+
+def test_an_effect_measured_apart_through_the_api(client, database):
+    """Reference: test_validation_measured_apart (air drag and spray hidden on the V-hull model, 1 %
+    noise). The conditions document lists measured_effects for every kind; a study with the air drag
+    measured apart is 201, its iteration 0 reports the held value with its unit, and its diagnosis
+    recommends the spray alone (missing_effect, not a tie); a study without it gets a tie whose
+    measure_apart names the air drag. A bad measured value is a 422 naming
+    conditions.measured_effects.resistance.air_drag.cda_m2, and nothing is stored."""
+    from hullab.physics.hull.library import v_hull
+
+    docs = client.get("/api/v1/studies/conditions").json()["kinds"]
+    assert all("measured_effects" in docs[k]["conditions"] for k in docs if docs[k]["available"])
+    hull_id = store_hull(database, v_hull("III"), "test:library")
+    cond = {"loading": {"KG_m": 0.05, "displacement_kg": 1.9, "water": "fresh"}}
+    hidden = {"resistance.air_drag": {"cda_m2": 0.02}, "resistance.whisker_spray": {"spray_scale": 1.0}}
+    csv_text = to_csv(synthesize(v_hull("III"), "resistance", {**cond, "n_speeds": 20}, hidden,
+                                 noise_relative=0.01, seed=1))
+
+    def study(conditions):
+        r = client.post("/api/v1/studies", json={"hull_id": hull_id, "kind": "resistance",
+                                                "conditions": conditions, "measurements_csv": csv_text})
+        assert r.status_code == 201, r.text
+        assert wait_for_job(client, r.json()["job_id"], 60)["status"] == "succeeded"
+        job = wait_for_job(client, client.post(f"/api/v1/studies/{r.json()['id']}/diagnose").json()["job_id"], 120)
+        assert job["status"] == "succeeded", job["error"]
+        return client.get(f"/api/v1/studies/{r.json()['id']}").json(), job["result"]
+
+    _, tied = study(cond)
+    assert tied["verdict"] == "missing_effect_not_separable" and "resistance.air_drag" in tied["measure_apart"]
+    held = {**cond, "measured_effects": {"resistance.air_drag": {"cda_m2": 0.0206}}}
+    view, diagnosis = study(held)
+    assert view["iterations"][0]["measured_apart"][0]["values"] == {"cda_m2": 0.0206}
+    assert view["iterations"][0]["measured_apart"][0]["units"] == {"cda_m2": "m^2"}
+    assert diagnosis["recommendation"]["add"] == ["resistance.whisker_spray"]
+
+    before = client.get("/api/v1/studies").json()["studies"]
+    r = client.post("/api/v1/studies", json={"hull_id": hull_id, "kind": "resistance", "measurements_csv": csv_text,
+                                            "conditions": {**cond, "measured_effects": {
+                                                "resistance.air_drag": {"cda_m2": -1.0}}}})
+    _problem(r, 422, "conditions.measured_effects.resistance.air_drag.cda_m2", "within")
+    assert client.get("/api/v1/studies").json()["studies"] == before

@@ -44,6 +44,9 @@ class Effect:
     #: Effects of one family are alternative forms of one physics (damping laws, V^2-like drags):
     #: the model search tries replacing one by another (:mod:`.moves`).
     family: str = ""
+    #: How the effect's size is measured directly, if it can be (a wind tunnel for air drag): a
+    #: study then fixes it at the measured value (``conditions.measured_effects``, :mod:`.measured_apart`).
+    measured_by: str = ""
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -103,6 +106,8 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "a constant offset of the residual: the record's mean over the last cycles is not zero",
         "seed 000 sec. 3.3 (Table 4 heel bias)", _ROLL,
         (P("phi0_deg", "deg", -10.0, 10.0, 0.0, "equilibrium heel"),),
+        measured_by="the heel at rest before the release (inclinometer or the record's still-water start), "
+                    "phi0_deg in deg, signed as the record",
     ),
     Effect(
         "roll.speed_lift_damping", "Hull lift roll damping at speed (Ikeda)",
@@ -207,6 +212,9 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
                                            "runs at two displacements (roughness follows the wetted bottom, "
                                            "which grows with the load) help only near 0.1 % accuracy"},
         family="resistance.drag",
+        measured_by="a wind-tunnel test of the above-water body at the model's scale, or C_D x frontal area from "
+                    "a published coefficient (ITTC 7.5-02-03-01.4: C_D 0.5-1.0 for a superstructure); cda_m2 in "
+                    "m^2, 0 for a model towed without superstructure",
     ),
     Effect(
         "resistance.appendage_drag", "Appendage drag",
@@ -220,6 +228,8 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
          "resistance.air_drag": "a run with the appendages removed (fresh against salt water changes the water "
                                 "drags by only 2.5 %)"},
         family="resistance.drag",
+        measured_by="the appendages' wetted area times (1 + k) from the drawings (Hoerner's form factors), "
+                    "app_area_m2 in m^2; or the difference of runs with and without them",
     ),
     Effect(
         "resistance.roughness_allowance", "Roughness allowance",
@@ -228,6 +238,9 @@ EFFECTS: dict[str, Effect] = {e.id: e for e in [
         "ITTC 1978 (Delta C_F = 0.0004); Townsin (1985)", ("resistance",),
         (P("delta_cf", "-", -0.001, 0.003, 0.0, "roughness allowance Delta C_F"),),
         family="resistance.drag",
+        measured_by="a survey of the hull's roughness: Delta C_F = 0.044 [(k_s/L)^(1/3) - 10 Re^(-1/3)] + 0.000125 "
+                    "(Townsin 1985, k_s the mean apparent amplitude); 0 for a smooth model with turbulence "
+                    "stimulation (ITTC practice for models)",
     ),
     Effect(
         "resistance.preplaning", "Pre-planing regression below planing speed",

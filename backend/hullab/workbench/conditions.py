@@ -21,6 +21,7 @@ from typing import Any
 from ..physics.constants import RHO_FRESH, RHO_SEA
 from .catalog import KINDS
 from .condition_docs import choice_doc, number_doc
+from . import measured_apart
 from ..physics.errors import InputError
 from ..physics.errors import location_of
 
@@ -70,6 +71,7 @@ KEY_DOCS: dict[str, dict] = {
     "deadrise_deg": number_doc("deg", "deadrise angle at the LCG (planing)", lower=0.0, upper=90.0, upper_strict=True),
     "chine_beam_m": number_doc("m", "beam over the chines (planing)", lower=0.0, lower_strict=True),
     "water": choice_doc(("sea", "fresh"), f"water density: sea {RHO_SEA} kg/m^3 or fresh {RHO_FRESH} kg/m^3 (ITTC 7.5-02-01-03, 15 degC)", "sea"),
+    measured_apart.KEY: measured_apart.DOC,
     "trim": choice_doc(("free", "fixed"), "GZ: the hull trims freely as it heels (free) or keeps its upright trim "
                                      "(fixed)", "free"),
 }

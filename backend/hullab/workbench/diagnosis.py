@@ -286,6 +286,16 @@ def _separate_by(a: list[str], b: list[str]) -> str:
     return "a measurement over a wider range of the regime variable, or a second record in other conditions"
 
 
+def _measurable(effects: list[str]) -> list[str]:
+    """Of ``effects``, those whose size can be measured directly (the catalog's ``measured_by``)."""
+    return [e for e in effects if e in EFFECTS and EFFECTS[e].measured_by]
+
+
+def _apart_text(effects: list[str]) -> str:
+    return "".join(f"; or measure {EFFECTS[e].title.lower()} apart ({EFFECTS[e].measured_by}) and enter it as "
+                   f"conditions.measured_effects" for e in _measurable(effects))
+
+
 def _public(row: dict) -> dict:
     return {k: v for k, v in row.items() if not k.startswith("_")}
 
@@ -312,10 +322,19 @@ def _report(model: KindModel, prep, current: FitResult, rows: list[dict]) -> dic
         if chosen["move"] == "remove" or other["move"] == "remove":
             continue
         apart = float(np.sqrt(np.mean((chosen["_fit"].compared - other["_fit"].compared) ** 2)))
-        ties.append({"effects": [*chosen["add"], *other["add"]], "moves": [_move_text(chosen), _move_text(other)],
+        both = [*chosen["add"], *other["add"]]
+        ties.append({"effects": both, "moves": [_move_text(chosen), _move_text(other)],
                      "delta_bic_difference": chosen["delta_bic"] - other["delta_bic"],
                      "prediction_difference": apart,
-                     "separate_by": _separate_by(chosen["add"] or chosen["remove"], other["add"] or other["remove"])})
+                     "separate_by": _separate_by(chosen["add"] or chosen["remove"], other["add"] or other["remove"]),
+                     "measure_apart": _measurable(both)})
+    # a tie leaves the sum of look-alikes measured, not its split: what can be measured directly of
+    # the tied effects and their look-alikes among the candidates settles it (conditions.measured_effects)
+    unsettled = list(dict.fromkeys([e for t in ties for e in t["effects"]]
+                                   + ([e for r in alternatives for e in r["add"] + r["remove"]] if chosen is None else [])))
+    pool = [r["add"][0] for r in adds]
+    measure_apart = _measurable(list(dict.fromkeys(
+        unsettled + [o for e in unsettled if e in EFFECTS for o in look_alikes(e, pool)])))
     hidden_size = [r for r in adds if r["rejected"] and r["rejected"].startswith("not identifiable")
                    and (r["delta_bic"] or 0) > BIC_THRESHOLD and r["explained_share"] > SHARE_THRESHOLD]
 
@@ -329,7 +348,8 @@ def _report(model: KindModel, prep, current: FitResult, rows: list[dict]) -> dic
             summary += f" Physically doubtful: {chosen['doubtful']}."
         if ties:
             summary += (" The data cannot choose between it and " + "; ".join(t["moves"][1] for t in ties)
-                        + " (choose one): " + "; ".join(t["separate_by"] for t in ties) + ".")
+                        + " (choose one): " + "; ".join(t["separate_by"] for t in ties)
+                        + _apart_text(measure_apart) + ".")
     elif hidden_size:
         r = hidden_size[0]
         verdict = "missing_effect_not_separable"
@@ -346,6 +366,7 @@ def _report(model: KindModel, prep, current: FitResult, rows: list[dict]) -> dic
         for r in alternatives:
             summary += (f" Just as good (ΔBIC {r['delta_bic']:+.1f}, choose by physics): {_move_text(r)}; "
                         f"to separate them, {_separate_by(r['add'], r['remove'])}.")
+        summary += _apart_text(measure_apart).replace("; or measure", " Or measure", 1) + ("." if measure_apart else "")
     for r in adds:
         if "_fit" in r:
             r["signature"] = {"x": _thin(x), "residual": _thin(current.residual),
@@ -363,6 +384,7 @@ def _report(model: KindModel, prep, current: FitResult, rows: list[dict]) -> dic
         "moves": [_public(r) for r in sorted(rows, key=lambda r: -(r["delta_bic"] if r["delta_bic"] is not None
                                                                    else -math.inf))],
         "candidates": [_public(r) for r in adds], "indistinguishable": ties,
+        "measure_apart": measure_apart,
         "evidence": {"n": current.n, "n_effective": n_eff, "criterion": "BIC on the effective sample size",
                      "meaning": evidence.describe(current.n, n_eff)},
         "thresholds": {"delta_bic": BIC_THRESHOLD, "remove_delta_bic": REMOVE_THRESHOLD,

@@ -6,6 +6,7 @@ import numpy as np
 
 from .catalog import get_effect
 from .fitting import FitResult, fit, parameters_for
+from .measured_apart import measured_rows
 from .metrics import AT_NOISE_LEVEL, basic_metrics, noise_floor, regime_breakdown
 from .model import KindModel
 
@@ -76,6 +77,7 @@ def evaluate(model: KindModel, prep, fitres: FitResult) -> dict:
         "warnings": list(getattr(prep, "warnings", [])),
         "particulars": particulars(prep),
         "damping": damping(model, prep, fitres),
+        "measured_apart": measured_rows(prep),
     }
 
 

@@ -26,6 +26,7 @@ from ..physics.constants import G
 from ..physics.loading import Loading
 from ..physics.roll.ikeda import roll_geometry
 from .moves import look_alikes
+from .measured_apart import KEY
 
 
 #: Signal-to-noise (RMS change of the hidden effects / noise deviation) a case needs to count.
@@ -62,6 +63,8 @@ class Outcome:
     # the least extra RMS misfit (over the noise deviation) that dropping one hidden effect, or
     # replacing it by a look-alike, leaves on the noise-free truth (:func:`_separability`)
     separability: float = float("inf")
+    # what the case measured apart when a verdict asked for it ({effect: {parameter: value}})
+    measured: dict = field(default_factory=dict)
 
     @property
     def control(self) -> bool:
@@ -212,18 +215,46 @@ def _separability(model, hull, case: Case) -> float:
     return float(min(gaps, default=float("inf")))
 
 
+#: Relative error of a direct measurement of an effect (a wind-tunnel C_D A, a roughness survey).
+MEASURED_APART_ERROR = 0.05
+
+
+def _measure_apart(model, prep, case: Case, effect_id: str, rng: np.random.Generator) -> dict[str, float]:
+    """What measuring ``effect_id`` directly gives on the case's truth: its hidden parameters with a
+    ``MEASURED_APART_ERROR`` relative error (within the effect's bounds), or 0 (the effect is absent;
+    every effect the catalog says can be measured apart does nothing at 0)."""
+    params = model.effect_parameters(prep, effect_id)
+    truth = case.hidden.get(effect_id, {})
+    return {p.name: float(np.clip(truth.get(p.name, 0.0) * (1 + MEASURED_APART_ERROR * rng.standard_normal()),
+                                  p.lower, p.upper)) for p in params}
+
+
 def run_case(case: Case, max_steps: int = 6) -> Outcome:
-    """Follow the recommendations from the base model on the case's synthetic measurement."""
+    """Follow the recommendations from the base model on the case's synthetic measurement; where a
+    verdict says the candidates cannot be told apart and one of them can be measured directly
+    (``measure_apart``), measure it on the truth (:func:`_measure_apart`), enter it as
+    ``conditions.measured_effects`` and follow the recommendations again, as a user would."""
     hull = _hull(case.hull)
+    rng = np.random.default_rng(case.seed + 1)
+    measured: dict[str, dict[str, float]] = {}
+    verdicts: list[str] = []  # over every pass: a control must stay clean before a measurement too
     with np.errstate(all="ignore"):
         m = synthesize(hull, case.kind, case.synth_conditions, case.hidden, noise_relative=case.noise_relative,
                        noise_correlation=case.noise_correlation, seed=case.seed)
         model = model_for(case.kind)
-        prep = model.prepare(hull, case.conditions, m)
         snr = _signal_to_noise(model, hull, case) if case.hidden else float("inf")
         apart = _separability(model, hull, case) if case.hidden else float("inf")
-        steps = follow_recommendations(model, prep, max_steps=max_steps)
-    final = tuple(steps[-1]["current"]["effects"]) if steps else ()
+        while True:
+            prep = model.prepare(hull, {**case.conditions, **({KEY: measured} if measured else {})}, m)
+            steps = follow_recommendations(model, prep, max_steps=max_steps)
+            verdicts += [d["verdict"] for d in steps]
+            asked = [e for d in steps for e in d["measure_apart"] if e not in measured]
+            if not asked:
+                break
+            measured.update({e: _measure_apart(model, prep, case, e, rng) for e in dict.fromkeys(asked)})
+    # an effect measured apart at a non-zero value is in the model (at that value)
+    final = tuple(e for e in EFFECTS if e in (steps[-1]["current"]["effects"] if steps else ())
+                  or any(measured.get(e, {}).values()))
     last = steps[-1] if steps else {}
     hidden = set(case.hidden)
     missing = hidden - set(final)
@@ -238,8 +269,8 @@ def run_case(case: Case, max_steps: int = 6) -> Outcome:
     # look-alike left to the user's choice, not a confident error
     replaceable = {e for a in last.get("alternatives", []) for e in a.get("remove", [])}
     confident = [e for e in wrong if added_on.get(e) == "missing_effect" and e not in replaceable]
-    return Outcome(case, final, [d["verdict"] for d in steps], found=not missing, wrong=wrong, offered=offered,
-                   confident_wrong=confident, signal_to_noise=snr, separability=apart)
+    return Outcome(case, final, verdicts, found=not missing, wrong=wrong, offered=offered,
+                   confident_wrong=confident, signal_to_noise=snr, separability=apart, measured=measured)
 
 
 #: kind -> [(effect id, {parameter: (low, high) as a multiple of the hull scale}), ...]; the scale is

@@ -31,6 +31,9 @@ class StudyIterationResult(ResultModel):
     particulars: Obj | None = Field(None, description="roll studies: GM_m [m] and dry_roll_period_s [s]")
     damping: Obj | None = Field(None, description="roll decays: B44_eq [N m s], zeta and B^ against amplitude, "
                                                   "fitted and by Ikeda's method")
+    measured_apart: list[Obj] = Field(default_factory=list, description=(
+        "effects held at values measured apart (conditions.measured_effects): effect, title, record, values, "
+        "units, measured_by"))
 
 
 class StudyDiagnoseResult(ResultModel):
@@ -43,6 +46,9 @@ class StudyDiagnoseResult(ResultModel):
     moves: list[Obj]
     candidates: list[Obj]
     indistinguishable: list[Any]
+    measure_apart: list[str] = Field(default_factory=list, description=(
+        "effects of a tie (and their look-alikes) whose size can be measured directly: enter the measured "
+        "values as conditions.measured_effects to settle it"))
     evidence: Obj = Field(description="n, n_effective, criterion and what the number means")
     thresholds: Obj
     kind: str

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from ..measured_apart import MeasuredApart
 from ..model import KindModel
 from ...physics.errors import InputError
 
 
-def model_for(kind: str) -> KindModel:
-    """The model of a measurement kind (imported on first use: each prepares hydrostatics)."""
+def model_for(kind: str) -> MeasuredApart:
+    """The model of a measurement kind (imported on first use: each prepares hydrostatics), with
+    the effects the study measured apart held at their values (:mod:`..measured_apart`)."""
     from .gz import GZModel
     from .parametric_roll import ParametricRollModel
     from .rao import RAOModel
@@ -18,4 +20,4 @@ def model_for(kind: str) -> KindModel:
                                           "gz": GZModel, "resistance": ResistanceModel, "rao": RAOModel}
     if kind not in models:
         raise InputError("kind", f"no model for {kind!r}; available: {', '.join(sorted(models))}")
-    return models[kind]()
+    return MeasuredApart(models[kind]())
