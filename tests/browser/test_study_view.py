@@ -341,3 +341,55 @@ def test_new_study_of_two_records_from_the_form(page, base_url):
     study = api(base_url, f"/studies/{created['id']}")
     assert [(r["label"], r["conditions"]["speed_mps"]) for r in study["records"]] == [("5 m/s", 5.0), ("calm", 0.0)]
     assert_no_js_errors(page, allow=ALLOW_422)
+
+
+def test_measure_apart_makes_a_study_that_holds_the_value(page, base_url):
+    """Issue 10 part 5 from the dashboard: a resistance record of the V-hull model III with air drag
+    (C_D A 0.02 m^2) and whisker spray hidden (truth simulator, 1 % noise) is diagnosed as not
+    separable; the card lists the air drag among the effects to measure apart, with its parameter
+    and unit. A value above the hull's bound comes back from the API placed at the cda_m2 input and
+    stores nothing; 0.0206 m^2 makes a new study of the same data whose conditions hold
+    measured_effects exactly as typed, whose header shows it, and whose measurement equals the
+    first study's. Fails if the card is missing, if the value does not reach the API, or if the copy
+    loses the data."""
+    from hullab.physics.hull.library import v_hull
+    from hullab.workbench.synth import synthesize, to_csv
+
+    hull = next(x for x in api(base_url, "/hulls")["hulls"] if x["name"].startswith("V-hull Model III"))
+    cond = {"loading": {"KG_m": 0.05, "displacement_kg": 1.9, "water": "fresh"}}
+    hidden = {"resistance.air_drag": {"cda_m2": 0.02}, "resistance.whisker_spray": {"spray_scale": 1.0}}
+    csv_text = to_csv(synthesize(v_hull("III"), "resistance", {**cond, "n_speeds": 20}, hidden,
+                                 noise_relative=0.01, seed=1))
+    r = httpx.post(f"{base_url}/api/v1/studies", json={"hull_id": hull["id"], "kind": "resistance", "conditions": cond,
+                                                       "measurements_csv": csv_text, "name": "air and spray"}, timeout=30)
+    assert r.status_code == 201, r.text
+    first = r.json()["id"]
+    page.goto(f"/#/studies/{first}")
+    page.wait_for_selector('#st-residual-plot[data-ready="1"]', timeout=120_000)
+    page.click("#st-diagnose")
+    page.wait_for_selector("#st-verdict", timeout=300_000)
+    assert page.get_attribute("#st-verdict", "data-verdict") == "missing_effect_not_separable"
+    page.wait_for_selector('#st-measure-apart .st-measure-row[data-effect="resistance.air_drag"] input')
+    cda = "#st-ma-resistance-air_drag-cda_m2"
+    assert "[m²]" in page.inner_text('#st-measure-apart .st-measure-row[data-effect="resistance.air_drag"]') or \
+        "[m^2]" in page.inner_text('#st-measure-apart .st-measure-row[data-effect="resistance.air_drag"]')
+    page.locator("#st-measure-apart").screenshot(path="/tmp/measure_card.png")
+    before = len(api(base_url, "/studies")["studies"])
+    page.fill(cda, "5")
+    page.click("#st-measure-create")
+    page.wait_for_selector('#st-measure-apart .field-error')
+    assert "cda_m2" in page.inner_text('#st-measure-apart .field-error') and page.get_attribute(cda, "aria-invalid")
+    assert len(api(base_url, "/studies")["studies"]) == before
+
+    page.fill(cda, "0.0206")
+    page.click("#st-measure-create")
+    page.wait_for_function("(id) => location.hash.startsWith('#/studies/') && location.hash !== `#/studies/${id}`",
+                           arg=first, timeout=30_000)
+    made = api(base_url, "/studies")["studies"][0]
+    copy = api(base_url, f"/studies/{made['id']}")
+    assert copy["conditions"]["measured_effects"] == {"resistance.air_drag": {"cda_m2": 0.0206}}
+    assert copy["measurement"] == api(base_url, f"/studies/{first}")["measurement"]
+    page.wait_for_selector("#st-conditions")
+    assert "0.0206" in page.inner_text("#st-conditions")
+    page.screenshot(path="/tmp/measure_apart.png", full_page=True)
+    assert_no_js_errors(page, ALLOW_422)

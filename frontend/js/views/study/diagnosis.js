@@ -3,6 +3,7 @@
 import { h, fmt, DASH, isNum } from "../../core/ui.js";
 import { renderPlot, baseLayout, COLORS, toCsv, downloadText } from "../../core/plots.js";
 import { arr, shortId, quantity, withUnit, unitText } from "./common.js";
+import { measureApartCard } from "./measure_apart.js";
 
 // ---------- the diagnosis ----------
 
@@ -62,7 +63,7 @@ function movesTable(r) {
         h("td", {}, m.rejected ? "rejected" : m.significant ? "significant" : "not significant"))))));
 }
 
-export function renderDiagnosisResult(d, sel, canAdd, onAdd, latest, onMove) {
+export function renderDiagnosisResult(d, sel, canAdd, onAdd, latest, onMove, study) {
   const r = d.result || {};
   const nodes = [];
   const plots = [];
@@ -86,6 +87,8 @@ export function renderDiagnosisResult(d, sel, canAdd, onAdd, latest, onMove) {
       isNum(t.delta_bic_difference) ? ` (ΔBIC differ by ${fmt(t.delta_bic_difference, { sig: 2 })}; predictions differ by ${fmt(t.prediction_difference, { sig: 2 })} ${yUnit} RMS)` : "",
       ". To separate them, measure: ", h("em", {}, t.separate_by || "—"), "."));
   }
+  const apart = measureApartCard(r, study);
+  if (apart) nodes.push(apart);
   const cands = arr(r.candidates);
   const list = h("div", { class: "st-cands", id: "st-candidates" });
   cands.forEach((cand, i) => {

@@ -3,7 +3,7 @@
 import { h, fmt, DASH, isNum, splitUnit } from "../../core/ui.js";
 import { kindTitle } from "../../core/studies.js";
 import { KNOT } from "../../core/units.js";
-import { arr, quantity, recordColor } from "./common.js";
+import { arr, quantity, recordColor, shortId } from "./common.js";
 
 // ---------- header ----------
 
@@ -14,7 +14,10 @@ function conditionChips(conditions) {
   const ld = c.loading && typeof c.loading === "object" ? c.loading : null;
   if (ld) {
     if (isNum(ld.draft_m)) chips.push(chip("T", fmt(ld.draft_m), "m", "draft"));
-    if (isNum(ld.displacement_kg)) chips.push(chip("Δ", fmt(ld.displacement_kg / 1000), "t", "displacement"));
+    if (isNum(ld.displacement_kg)) { // a tank model in kg, a ship in t
+      const small = Math.abs(ld.displacement_kg) < 1000;
+      chips.push(chip("Δ", fmt(small ? ld.displacement_kg : ld.displacement_kg / 1000), small ? "kg" : "t", "displacement"));
+    }
     if (isNum(ld.KG_m)) chips.push(chip("KG", fmt(ld.KG_m), "m"));
     if (isNum(ld.kxx_m)) chips.push(chip("kxx", fmt(ld.kxx_m), "m", "roll radius of gyration"));
     if (isNum(ld.kyy_m)) chips.push(chip("kyy", fmt(ld.kyy_m), "m", "pitch radius of gyration"));
@@ -28,6 +31,16 @@ function conditionChips(conditions) {
     if (k === "speed_mps" && isNum(v)) {
       chips.push(chip("U", fmt(v, { sig: 4 }), "m/s", `speed = ${fmt(v / KNOT, { sig: 4 })} kn`));
       chips.push(chip("", fmt(v / KNOT, { sig: 3 }), "kn"));
+      continue;
+    }
+    if (k === "measured_effects" && v && typeof v === "object") {
+      for (const [eid, values] of Object.entries(v)) {
+        for (const [name, value] of Object.entries(values || {})) {
+          const { base, unit } = splitUnit(name);
+          chips.push(chip(`${shortId(eid).replace(/_/g, " ")} ${base}`, isNum(value) ? fmt(value) : String(value), unit,
+            `${eid}: measured apart, held at this value (not fitted)`));
+        }
+      }
       continue;
     }
     const { base, unit } = splitUnit(k);

@@ -438,7 +438,7 @@ export async function render(root, params, ctx) {
     if (!state.polling.has(d.job_id)) diagProgress.hide();
     const canAdd = sel && lt && sel.index === lt.index;
     const out = renderDiagnosisResult(d, sel, canAdd, (eid) => addOrRemove({ add: [eid] }, diagError), lt,
-      (body) => addOrRemove(body, diagError));
+      (body) => addOrRemove(body, diagError), state.study);
     diagBody.append(...out.nodes);
     state.plots.diagnosis = out.plots;
   }
