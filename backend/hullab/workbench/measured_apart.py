@@ -76,6 +76,8 @@ class MeasuredApart:
         self.condition_keys = (*inner.condition_keys, KEY)
 
     def __getattr__(self, name):
+        if name == "inner":  # not yet set (a copy or unpickling): no recursion through self.inner
+            raise AttributeError(name)
         return getattr(self.inner, name)
 
     def prepare(self, hull, conditions: dict, measurement: Measurement):

@@ -129,10 +129,16 @@ def _informative_length(y: np.ndarray, dt: float, w0: float, noise: float) -> in
     return int(min(y.size, max(above[-1] + 1 + per, 3 * per, 12)))
 
 
+#: Largest low-frequency noise excess credited to the mean heel (:func:`_low_frequency_excess`).
+LOW_EXCESS_CAP = 1.0e4
+
+
 def _low_frequency_excess(t: np.ndarray, y: np.ndarray, w0: float) -> float:
     """How much more noise power the record holds near zero frequency (0 < w < 0.15 w0, where the
     roll has none) than above 4 w0: 1 for white noise, more for coloured; the mean heel's standard
-    error grows with its square root. 1 when the record is too short to tell."""
+    error grows with its square root. 1 when the record is too short to tell. Capped at
+    ``LOW_EXCESS_CAP``: AR(1) noise at 0.99 per 0.5 s sample holds ~10^3 times more power there
+    (a cap of 100 let its wandering mean read as a list in 3 of 12 controls; none at 10^4)."""
     n = y.size
     dt = float(np.median(np.diff(t)))
     spec = np.abs(np.fft.rfft((y - y.mean()) * np.hanning(n))) ** 2
@@ -140,7 +146,7 @@ def _low_frequency_excess(t: np.ndarray, y: np.ndarray, w0: float) -> float:
     low, high = (w > 0) & (w < 0.15 * w0), w > 4 * w0
     if low.sum() < 3 or high.sum() < 16:
         return 1.0
-    return float(np.clip(np.mean(spec[low]) / (np.median(spec[high]) / math.log(2)), 1.0, 100.0))
+    return float(np.clip(np.mean(spec[low]) / (np.median(spec[high]) / math.log(2)), 1.0, LOW_EXCESS_CAP))
 
 
 def _noise_std(t: np.ndarray, y: np.ndarray, w0: float) -> float:
