@@ -158,7 +158,9 @@ def _parametric_conditions(hull: str, loading: dict, rng: np.random.Generator) -
 
 
 def control_cases(n: int, seed: int = 0, correlations=(0.0, 0.5, 0.9, 0.99)) -> list[Case]:
-    """``n`` noise-only controls over every kind and hull, white and coloured noise."""
+    """``n`` noise-only controls over every kind and hull, white and coloured noise (the correlation
+    cycles apart from the kind and hull: 13 pairs against 4 correlations meet every combination
+    in 52 cases, so every kind sees AR(1) at 0.99)."""
     rng = np.random.default_rng(seed)
     pairs = [(k, h) for k, hs in KIND_HULLS.items() for h in hs]
     cases = []
@@ -166,7 +168,7 @@ def control_cases(n: int, seed: int = 0, correlations=(0.0, 0.5, 0.9, 0.99)) -> 
         kind, hull = pairs[i % len(pairs)]
         cond, synth_cond = _conditions(kind, hull, rng)
         cases.append(Case(hull, kind, cond, synth_cond, {}, float(rng.uniform(0.003, 0.03)),
-                          float(correlations[(i // len(pairs)) % len(correlations)]), int(rng.integers(2**31))))
+                          float(correlations[i % len(correlations)]), int(rng.integers(2**31))))
     return cases
 
 
