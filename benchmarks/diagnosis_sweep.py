@@ -14,7 +14,7 @@ a wrong effect in it) are also given over the separable cases: those where dropp
 effect, or swapping it for a look-alike, leaves the noise-free truth at least the noise deviation
 worse fitted (:attr:`Outcome.separable`).
 
-Run: .venv/bin/python benchmarks/diagnosis_sweep.py [--controls N] [--hidden N] [--seed S]
+Run: .venv/bin/python benchmarks/diagnosis_sweep.py [--controls N] [--hidden N] [--seed S] [--all-drags]
 Nothing is asserted (tests/physics/test_validation_sweep.py holds the targets on a fixed seed).
 """
 
@@ -33,13 +33,15 @@ def main() -> None:
     ap.add_argument("--controls", type=int, default=40)
     ap.add_argument("--hidden", type=int, default=80)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--all-drags", action="store_true",
+                    help="resistance also hides appendage drag and a roughness allowance")
     args = ap.parse_args()
     warnings.simplefilter("ignore")
     t0 = time.perf_counter()
     faint = 0
     rows = defaultdict(lambda: {"n": 0, "clean": 0, "found": 0, "offered": 0, "wrong": 0, "confident": 0,
                                 "separable": 0, "sep_found": 0, "sep_wrong": 0, "measured": 0})
-    for case in control_cases(args.controls, args.seed) + hidden_cases(args.hidden, args.seed):
+    for case in control_cases(args.controls, args.seed) + hidden_cases(args.hidden, args.seed, all_drags=args.all_drags):
         o = run_case(case)
         if not o.control and not o.detectable:
             faint += 1

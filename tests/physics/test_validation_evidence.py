@@ -58,6 +58,21 @@ def test_short_curve_correlation_is_not_underestimated():
     assert np.median(taus(2000, 0.5)) == pytest.approx(3.0, rel=0.15)
 
 
+def test_a_slow_drift_over_a_short_time_series_is_not_read_as_oscillation():
+    """481 samples of AR(1) noise at rho 0.99 (a decay 2.4 correlation times long): past a third of
+    the record its sample autocorrelation swings below -0.3 by itself. Judging oscillation over
+    the first quarter only, the AR(1) floor holds and the median tau over 20 draws is above 150
+    (the analytic 199, Sokal 1997; judged over the whole record it was 92). A decaying roll
+    residual (40 samples per period over 2 000 samples, 5 % white noise) still reads as
+    oscillating: tau under 20 (the floor would put it near 2 000 / 2)."""
+    rng = np.random.default_rng(5)
+    drift = [evidence.autocorrelation_time(coloured_noise(rng, 481, 1.0, 0.99)) for _ in range(20)]
+    assert np.median(drift) > 150.0
+    k = np.arange(2000)
+    roll = np.cos(2 * np.pi * k / 40) * np.exp(-k / 800) + 0.05 * rng.normal(size=k.size)
+    assert evidence.autocorrelation_time(roll) < 20.0
+
+
 def test_the_number_is_explained():
     assert "all 2000 samples count" in evidence.describe(2000, 1990.0)
     assert "count as 20 independent" in evidence.describe(2000, 20.0)

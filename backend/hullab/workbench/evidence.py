@@ -26,7 +26,10 @@ shifts ten noise deviations strong on 21-point GZ curves at correlation 0.5). On
 self-check's GZ controls with AR(1) noise at 0.9 (13 points, seeds 1-8) the false alarms go
 from 8 in 32 without the floor, and 5 with it at the plain estimate, to 4. An oscillating residual
 (a finely sampled roll record: lag-1 correlation near 1, yet decorrelated within a quarter period)
-is left to the sum, which handles it. The criterion is
+is left to the sum, which handles it; on a time series (``LONG_RECORD`` samples or more) oscillation
+is looked for over the first quarter of the record only (a 481-sample decay in AR(1) noise at 0.99, 2.4 correlation times long, has a sample
+autocorrelation below -0.3 at a third of its length: read as oscillating, its tau came out 42
+instead of ~200 and its wandering mean passed for a list, Delta BIC 11.5). The criterion is
 
     BIC_eff = n_eff ln(RSS/n) + k ln n_eff,
 
@@ -47,6 +50,8 @@ import numpy as np
 MIN_SAMPLES = 8
 #: An autocorrelation that dips below this is oscillating (no AR(1) floor).
 OSCILLATION = -0.3
+#: Records at least this long are time series, whose oscillation is judged over a quarter of them.
+LONG_RECORD = 100
 #: The one-sided 75 % normal quantile: the AR(1) floor takes the lag-1 correlation at this bound.
 CONFIDENCE_Z = 0.67
 
@@ -77,7 +82,13 @@ def autocorrelation_time(residual: np.ndarray) -> float:
     tau = 2.0 * total - 1.0
     negative = np.flatnonzero(acf <= 0)
     first_zero = int(negative[0]) if negative.size else n
-    if float(np.min(acf[: min(n, 3 * first_zero + 1)])) > min(OSCILLATION, -3.0 / math.sqrt(n)):
+    # on a time series, oscillation is judged over lags short against the record: past a quarter
+    # of it the sample autocorrelation of a slow drift (AR(1) at 0.99 over 2-3 correlation times)
+    # swings below OSCILLATION by itself, which is no sign of a roll-frequency residual
+    window = min(n, 3 * first_zero + 1)
+    if n >= LONG_RECORD:
+        window = min(window, n // 4)
+    if float(np.min(acf[:window])) > min(OSCILLATION, -3.0 / math.sqrt(n)):
         rho1 = float(acf[1])
         r = min(max(rho1 + (1.0 + 3.0 * rho1) / n, 0.0), 0.999)
         if r > 1.0 / math.sqrt(n):  # correlated beyond a standard error: credit what it could be

@@ -289,11 +289,16 @@ _HIDDEN = {
     "parametric_roll": [("roll.parametric_excitation", {"gm_scale": (0.4, 0.8)}),
                         ("roll.quadratic_damping", {"b2": (0.1, 0.5)}), ("roll.heel_bias", {"phi0_deg": (0.5, 2.0)})],
 }
+#: With ``all_drags``: the other two V^2-like drags one resistance record cannot tell apart
+#: (model scale: both hulls are tank models).
+_MORE_DRAGS = [("resistance.appendage_drag", {"app_area_m2": (0.005, 0.02)}),
+               ("resistance.roughness_allowance", {"delta_cf": (0.0004, 0.0015)})]
 _BEAM = {"box": 6.0, "wigley": 0.4, "containership": 32.2, "v_hull": 0.138}
 
 
-def hidden_cases(n: int, seed: int = 0, correlations=(0.0, 0.5)) -> list[Case]:
-    """``n`` cases with one or two hidden effects of random magnitude over every kind and hull."""
+def hidden_cases(n: int, seed: int = 0, correlations=(0.0, 0.5), all_drags: bool = False) -> list[Case]:
+    """``n`` cases with one or two hidden effects of random magnitude over every kind and hull
+    (``all_drags``: resistance also hides appendage drag and a roughness allowance)."""
     rng = np.random.default_rng(seed + 1)
     pairs = [(k, h) for k, hs in KIND_HULLS.items() for h in hs]
     cases, i = [], 0
@@ -301,7 +306,7 @@ def hidden_cases(n: int, seed: int = 0, correlations=(0.0, 0.5)) -> list[Case]:
         kind, hull = pairs[i % len(pairs)]
         i += 1
         cond, synth_cond = _conditions(kind, hull, rng)
-        pool = _HIDDEN[kind]
+        pool = _HIDDEN[kind] + (_MORE_DRAGS if all_drags and kind == "resistance" else [])
         if kind == "rao" and cond.get("mode") != "roll":  # the RAO effects are roll effects
             continue
         if kind == "gz":
