@@ -287,13 +287,14 @@ def _separate_by(a: list[str], b: list[str]) -> str:
 
 
 def _measurable(effects: list[str]) -> list[str]:
-    """Of ``effects``, those whose size can be measured directly (the catalog's ``measured_by``)."""
-    return [e for e in effects if e in EFFECTS and EFFECTS[e].measured_by]
+    """Of ``effects`` (once each), those whose size can be measured directly (the catalog's ``measured_by``)."""
+    return [e for e in dict.fromkeys(effects) if EFFECTS[e].measured_by]
 
 
 def _apart_text(effects: list[str]) -> str:
-    return "".join(f"; or measure {EFFECTS[e].title.lower()} apart ({EFFECTS[e].measured_by}) and enter it as "
-                   f"conditions.measured_effects" for e in _measurable(effects))
+    """How to measure each of ``effects`` apart, as clauses joined by "; or"."""
+    return "; or ".join(f"measure {EFFECTS[e].title.lower()} apart ({EFFECTS[e].measured_by}) and enter it as "
+                        f"conditions.measured_effects" for e in effects)
 
 
 def _public(row: dict) -> dict:
@@ -322,19 +323,17 @@ def _report(model: KindModel, prep, current: FitResult, rows: list[dict]) -> dic
         if chosen["move"] == "remove" or other["move"] == "remove":
             continue
         apart = float(np.sqrt(np.mean((chosen["_fit"].compared - other["_fit"].compared) ** 2)))
-        both = [*chosen["add"], *other["add"]]
-        ties.append({"effects": both, "moves": [_move_text(chosen), _move_text(other)],
+        ties.append({"effects": [*chosen["add"], *other["add"]], "moves": [_move_text(chosen), _move_text(other)],
                      "delta_bic_difference": chosen["delta_bic"] - other["delta_bic"],
                      "prediction_difference": apart,
-                     "separate_by": _separate_by(chosen["add"] or chosen["remove"], other["add"] or other["remove"]),
-                     "measure_apart": _measurable(both)})
+                     "separate_by": _separate_by(chosen["add"] or chosen["remove"], other["add"] or other["remove"])})
     # a tie leaves the sum of look-alikes measured, not its split: what can be measured directly of
     # the tied effects and their look-alikes among the candidates settles it (conditions.measured_effects)
-    unsettled = list(dict.fromkeys([e for t in ties for e in t["effects"]]
-                                   + ([e for r in alternatives for e in r["add"] + r["remove"]] if chosen is None else [])))
+    unsettled = [e for t in ties for e in t["effects"]]
+    if chosen is None:
+        unsettled += [e for r in alternatives for e in r["add"] + r["remove"]]
     pool = [r["add"][0] for r in adds]
-    measure_apart = _measurable(list(dict.fromkeys(
-        unsettled + [o for e in unsettled if e in EFFECTS for o in look_alikes(e, pool)])))
+    measure_apart = _measurable(unsettled + [o for e in unsettled for o in look_alikes(e, pool)])
     hidden_size = [r for r in adds if r["rejected"] and r["rejected"].startswith("not identifiable")
                    and (r["delta_bic"] or 0) > BIC_THRESHOLD and r["explained_share"] > SHARE_THRESHOLD]
 
@@ -349,7 +348,7 @@ def _report(model: KindModel, prep, current: FitResult, rows: list[dict]) -> dic
         if ties:
             summary += (" The data cannot choose between it and " + "; ".join(t["moves"][1] for t in ties)
                         + " (choose one): " + "; ".join(t["separate_by"] for t in ties)
-                        + _apart_text(measure_apart) + ".")
+                        + (f"; or {_apart_text(measure_apart)}" if measure_apart else "") + ".")
     elif hidden_size:
         r = hidden_size[0]
         verdict = "missing_effect_not_separable"
@@ -366,7 +365,8 @@ def _report(model: KindModel, prep, current: FitResult, rows: list[dict]) -> dic
         for r in alternatives:
             summary += (f" Just as good (ΔBIC {r['delta_bic']:+.1f}, choose by physics): {_move_text(r)}; "
                         f"to separate them, {_separate_by(r['add'], r['remove'])}.")
-        summary += _apart_text(measure_apart).replace("; or measure", " Or measure", 1) + ("." if measure_apart else "")
+        if measure_apart:
+            summary += f" Or {_apart_text(measure_apart)}."
     for r in adds:
         if "_fit" in r:
             r["signature"] = {"x": _thin(x), "residual": _thin(current.residual),

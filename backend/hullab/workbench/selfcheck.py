@@ -250,10 +250,10 @@ def run_case(case: Case, max_steps: int = 6) -> Outcome:
             prep = model.prepare(hull, {**case.conditions, **({KEY: measured} if measured else {})}, m)
             steps = follow_recommendations(model, prep, max_steps=max_steps)
             verdicts += [d["verdict"] for d in steps]
-            asked = [e for d in steps for e in d["measure_apart"] if e not in measured]
+            asked = {e: None for d in steps for e in d["measure_apart"] if e not in measured}
             if not asked:
                 break
-            measured.update({e: _measure_apart(model, prep, case, e, rng) for e in dict.fromkeys(asked)})
+            measured.update({e: _measure_apart(model, prep, case, e, rng) for e in asked})
     # an effect measured apart at a non-zero value is in the model (at that value)
     final = tuple(e for e in EFFECTS if e in (steps[-1]["current"]["effects"] if steps else ())
                   or any(measured.get(e, {}).values()))

@@ -22,7 +22,7 @@ function columnsCsv(columns) {
 }
 
 /** The request for a copy of ``study`` (read with its measurement) holding ``measured``. */
-export function studyWithMeasured(study, measured) {
+function studyWithMeasured(study, measured) {
   const withKey = (c) => ({ ...(c || {}), [KEY]: { ...((c || {})[KEY] || {}), ...measured } });
   const body = { hull_id: study.hull_id, kind: study.kind, name: `${study.name || `study ${study.id}`} · measured apart` };
   if (arr(study.records).length > 1) {
