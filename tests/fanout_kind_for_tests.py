@@ -12,6 +12,7 @@ import os
 import time
 
 from pydantic import BaseModel, ConfigDict, Field
+from hullab.contracts.base import HullId
 
 from hullab.jobs.registry import JobContext, JobKind, register
 
@@ -26,7 +27,7 @@ class SumSquaresParams(BaseModel):
     delay_s: float = Field(0.0, ge=0, le=5)
     #: Index of a part that raises (to test failure); ``None``: no part fails.
     fail_part: int | None = None
-    hull_id: int | None = None
+    hull_id: HullId | None = None
     tag: str = ""  # lets a test force distinct params
 
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import time
 
 from pydantic import BaseModel, ConfigDict, Field
+from hullab.contracts.base import HullId
 
 from hullab.jobs.registry import JobContext, JobKind, register
 
@@ -19,7 +20,7 @@ class SleepParams(BaseModel):
     delay_s: float = Field(0.01, ge=0, le=2)
     fail: bool = False
     emit_nan: bool = False
-    hull_id: int | None = None
+    hull_id: HullId | None = None
     tag: str = ""  # lets a test force distinct params
 
 

@@ -25,6 +25,8 @@ class Settings(BaseSettings):
     database_url: str = ""
     broker_url: str = ""
     max_upload_bytes: int = 20 * 1024 * 1024
+    #: Every JSON body outside the upload routes (a job's params, an iteration, a synthesis).
+    max_json_bytes: int = 1024 * 1024
     frontend_dir: Path = DEFAULT_FRONTEND_DIR
     seed_demo_hulls: bool = True
 
@@ -48,6 +50,7 @@ class Settings(BaseSettings):
             "HULLAB_DATABASE_URL": self.database_url,
             "HULLAB_BROKER_URL": self.broker_url,
             "HULLAB_MAX_UPLOAD_BYTES": str(self.max_upload_bytes),
+            "HULLAB_MAX_JSON_BYTES": str(self.max_json_bytes),
             "HULLAB_FRONTEND_DIR": str(self.frontend_dir),
             "HULLAB_SEED_DEMO_HULLS": str(self.seed_demo_hulls).lower(),
         }

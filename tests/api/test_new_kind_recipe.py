@@ -11,7 +11,7 @@ from __future__ import annotations
 import pytest
 from pydantic import BaseModel, Field
 
-from hullab.contracts.base import STRICT
+from hullab.contracts.base import STRICT, HullId
 from hullab.contracts.results.base import Floats, ResultModel
 from hullab.jobs.registry import JobContext, JobKind, register
 from hullab.physics.constants import RHO_SEA
@@ -30,7 +30,7 @@ def draft_table(hull, drafts_m: list[float]) -> dict[str, list[float]]:
 # 2. its contract
 class DraftTableParams(BaseModel):
     model_config = STRICT
-    hull_id: int
+    hull_id: HullId
     drafts_m: list[float] = Field(min_length=1, max_length=50, description="even-keel drafts [m]")
 
 

@@ -24,6 +24,21 @@ PROBLEM_JSON = "application/problem+json"
 _LOC_PREFIXES = {"body", "query", "path", "header", "cookie", "form"}
 
 
+#: An error never echoes more of the input than this (a 10 MB id is not sent back twice).
+MAX_DETAIL_CHARS = 2000
+MAX_MESSAGE_CHARS = 500
+
+
+def excerpt(text: str, limit: int) -> str:
+    if len(text) <= limit:
+        return text
+    return f"{text[:limit]}… ({len(text) - limit} more characters)"
+
+
+def _bounded(entry: dict) -> dict:
+    return {k: excerpt(v, MAX_MESSAGE_CHARS) if isinstance(v, str) else v for k, v in entry.items()}
+
+
 #: Raise from a route to answer with a problem document (the services' error, mapped once below).
 Problem = ServiceError
 
@@ -33,11 +48,11 @@ def problem_response(status: int, detail: str, *, title: str | None = None,
                      headers: dict[str, str] | None = None, entries: list[dict] | None = None) -> JSONResponse:
     """``entries`` (each {loc, msg, ...}) stand for ``errors`` when they say more than loc and msg."""
     body: dict = {"type": "about:blank", "title": title or HTTPStatus(status).phrase,
-                  "status": status, "detail": detail}
+                  "status": status, "detail": excerpt(detail, MAX_DETAIL_CHARS)}
     if entries:
-        body["errors"] = entries
+        body["errors"] = [_bounded(e) for e in entries[:100]]
     elif errors:
-        body["errors"] = [{"loc": loc, "msg": msg} for loc, msg in errors]
+        body["errors"] = [_bounded({"loc": loc, "msg": msg}) for loc, msg in errors[:100]]
     return JSONResponse(body, status_code=status, media_type=PROBLEM_JSON, headers=headers)
 
 

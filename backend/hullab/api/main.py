@@ -15,7 +15,9 @@ from hullab.config import Settings
 from hullab.services import jobs as job_service
 from hullab.services.runtime import job_sender, prepare_database, seed_demo_studies
 
+from .body_guard import BodyGuard
 from .docs import install_docs, publish_result_models
+from .uploads import MULTIPART_OVERHEAD_BYTES
 from .errors import PROBLEM_RESPONSES, install_error_handlers
 from .responses import SafeJSONResponse
 from .routes import demo_studies as demo_studies_routes
@@ -23,6 +25,8 @@ from .routes import effects, health, hulls, jobs, studies, tank, waves
 
 
 API_PREFIX = "/api/v1"
+#: POST routes that take a file (multipart) or its text inline in JSON: the upload limit applies.
+UPLOAD_PATHS = frozenset(f"{API_PREFIX}{p}" for p in ("/hulls", "/studies", "/tank/regular-waves"))
 
 
 def plotly_js_path():
@@ -46,6 +50,9 @@ def create_app(settings: Settings | None = None,
         seed_demo_studies(app.state.database, enqueue)
     install_error_handlers(app)
     app.add_middleware(GZipMiddleware, minimum_size=1024)
+    # JSON escapes every newline of an inline file: twice the file limit, and room for the form.
+    app.add_middleware(BodyGuard, json_limit=settings.max_json_bytes, upload_paths=UPLOAD_PATHS,
+                       upload_limit=2 * settings.max_upload_bytes + MULTIPART_OVERHEAD_BYTES)
 
     api = APIRouter(prefix=API_PREFIX)
     for module in (health, hulls, jobs, effects, studies, tank, waves, demo_studies_routes):

@@ -11,6 +11,7 @@ import json
 from starlette.datastructures import FormData
 from starlette.requests import Request
 
+from hullab.contracts.jsonsafe import JSONRefused, load_json
 from hullab.services.errors import invalid
 
 from .errors import Problem
@@ -56,13 +57,18 @@ def check_file_size(data: bytes, file_limit: int) -> None:
         raise _too_large(file_limit)
 
 
-def parse_json_object(body: bytes) -> dict:
+def parse_json_object(body: bytes | str, field: str = "body") -> dict:
+    """``body`` (a request body, or the JSON text of form field ``field``) as a JSON object."""
     try:
-        value = json.loads(body)
+        value = load_json(body)
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise Problem(400, f"malformed JSON: {exc}", title="Malformed JSON") from None
+        raise Problem(400 if field == "body" else 422, f"{field}: malformed JSON: {exc}",
+                      title="Malformed JSON", errors=[(field, f"malformed JSON: {exc}")]) from None
+    except JSONRefused as refused:
+        loc = refused.loc if field == "body" else f"{field}.{refused.loc}".removesuffix(".body")
+        raise invalid([(loc, refused.reason)]) from None
     if not isinstance(value, dict):
-        raise Problem(422, "body: must be a JSON object", errors=[("body", "must be a JSON object")])
+        raise Problem(422, f"{field}: must be a JSON object", errors=[(field, "must be a JSON object")])
     return value
 
 

@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
-from pydantic import ConfigDict
+from typing import Annotated
+
+from pydantic import ConfigDict, Field
 from pydantic_core import PydanticCustomError, ValidationError
 
 #: The largest id the database's integer keys hold; a larger one is a 404 or a 422, never a 500.
 MAX_ID = 2**63 - 1
+
+#: A stored hull's id in any params model (an id no database can hold is a 422, not a 500).
+HullId = Annotated[int, Field(ge=1, le=MAX_ID, description="stored hull (GET /api/v1/hulls)")]
 
 #: Unknown fields and NaN/inf are refused (422 naming the field), for every kind.
 STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)

@@ -2,6 +2,8 @@
 
 SQLite's JSON column would store ``NaN`` (which ``json_valid`` rejects) and Starlette refuses
 to render it, so every result passes through :func:`to_jsonable` before it is stored or sent.
+JSON that comes in is read by :func:`load_json` (finite numbers, bounded depth), which the
+hull readers in ``physics`` share and the API reaches through this module.
 """
 
 from __future__ import annotations
@@ -14,6 +16,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from hullab.physics.strict_json import MAX_JSON_DEPTH, JSONRefused, load_json
+
+__all__ = ["MAX_JSON_DEPTH", "JSONRefused", "load_json", "to_jsonable", "canonical_json", "sha256_hex"]
 
 
 def to_jsonable(value: Any) -> Any:

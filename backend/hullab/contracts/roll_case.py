@@ -10,7 +10,7 @@ from ..physics.loading import Loading
 from ..physics.roll import seaway as sw
 from ..physics.roll.damping import RollDamping
 from ..physics.roll.ikeda import BilgeKeels, roll_geometry
-from .base import STRICT, invalid
+from .base import STRICT, HullId, invalid
 from .bilge_keels import BilgeKeelParams, bilge_keels_of
 from .loading import LoadingParams, floating_problems
 
@@ -65,7 +65,7 @@ class RollCaseParams(BaseModel):
     """A ship, its loading and how it rolls: damping given or by Ikeda's method (the default)."""
 
     model_config = STRICT
-    hull_id: int
+    hull_id: HullId
     loading: LoadingParams
     water: Literal["sea", "fresh"] = "sea"
     speed_mps: float = Field(0.0, ge=0, le=40, description="ship speed [m/s]")

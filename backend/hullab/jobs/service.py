@@ -29,6 +29,7 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from hullab.db.base import utcnow
 from hullab.db.hulls import hull_from_record
+from hullab.contracts.base import MAX_ID
 from hullab.contracts.jsonsafe import sha256_hex, to_jsonable
 from hullab.db.models import HullRecord, Job, JobPart, JobStatus, PartStatus, as_utc
 from hullab.physics.hull.types import Hull
@@ -129,7 +130,7 @@ def submit(session: Session, kind_name: str, params: object,
     hull_hashes: dict[int, str] = {}
     missing = []
     for hull_id in kind.hull_ids(validated):
-        record = session.get(HullRecord, hull_id)
+        record = session.get(HullRecord, hull_id) if 1 <= hull_id <= MAX_ID else None
         if record is None:
             missing.append((_hull_location(canonical, hull_id), f"hull {hull_id} does not exist"))
         else:

@@ -4,7 +4,6 @@ parsing, size limits; the use cases themselves are :mod:`hullab.services.studies
 
 from __future__ import annotations
 
-import json
 from pathlib import PurePath
 from typing import Annotated, Any, Literal
 
@@ -125,10 +124,7 @@ async def _from_form(request: Request, body: bytes) -> tuple[dict, bytes | str]:
     hull_text, kind = form_text(form, "hull_id"), form_text(form, "kind")
     if not (hull_text.isascii() and hull_text.isdigit() and len(hull_text) < 20):
         raise invalid([("hull_id", f"must be a positive integer, got {hull_text[:40]!r}")])
-    try:
-        conditions = json.loads(form_text(form, "conditions"))
-    except ValueError as exc:
-        raise invalid([("conditions", f"not valid JSON: {exc}")]) from None
+    conditions = parse_json_object(form_text(form, "conditions"), "conditions")
     name = form_text(form, "name", required=False)
     upload = form.get(CSV_FIELD)
     if isinstance(upload, UploadFile):

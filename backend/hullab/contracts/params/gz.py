@@ -7,7 +7,7 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, Field, model_validator
 
-from hullab.contracts.base import STRICT
+from hullab.contracts.base import HullId, STRICT
 from hullab.contracts.loading import LoadingParams
 
 
@@ -27,7 +27,7 @@ class AttitudeParams(BaseModel):
 
 class GZParams(BaseModel):
     model_config = STRICT
-    hull_id: int
+    hull_id: HullId
     loading: LoadingParams
     water: Literal["sea", "fresh"] = "sea"
     heels_deg: list[float] | None = Field(

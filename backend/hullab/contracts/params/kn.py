@@ -4,12 +4,14 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, Field, model_validator
+
+from hullab.contracts.base import STRICT, HullId
 
 
 class KNParams(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-    hull_id: int
+    model_config = STRICT
+    hull_id: HullId
     drafts_m: list[float] = Field(..., min_length=1, max_length=60, description="even-keel drafts [m]")
     heels_deg: list[float] = Field(
         default_factory=lambda: [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0],

@@ -7,7 +7,7 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, Field, model_validator
 
-from hullab.contracts.base import STRICT, invalid
+from hullab.contracts.base import HullId, STRICT, invalid
 from hullab.contracts.frequencies import FrequencyFields
 from hullab.contracts.loading import LoadingParams, radii_errors
 from hullab.contracts.sea import SeaParams
@@ -55,7 +55,7 @@ class GridParams(BaseModel):
 
 
 class MSIParams(FrequencyFields):
-    hull_id: int
+    hull_id: HullId
     loading: LoadingParams
     water: Literal["sea", "fresh"] = "sea"
     speed_mps: float = Field(0.0, ge=0, le=100, description="ship speed [m/s]")

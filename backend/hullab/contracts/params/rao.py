@@ -6,14 +6,14 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
-from hullab.contracts.base import invalid
+from hullab.contracts.base import HullId, invalid
 from hullab.contracts.bilge_keels import BilgeKeelParams
 from hullab.contracts.frequencies import FrequencyFields, Heading, Speed
 from hullab.contracts.loading import LoadingParams, radii_errors
 
 
 class RAOParams(FrequencyFields):
-    hull_id: int
+    hull_id: HullId
     loading: LoadingParams
     water: Literal["sea", "fresh"] = "sea"
     speeds_mps: list[Speed] = Field([0.0], min_length=1, max_length=20, description="ship speeds [m/s]")

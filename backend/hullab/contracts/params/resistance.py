@@ -6,7 +6,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, Field, model_validator
 
-from hullab.contracts.base import STRICT
+from hullab.contracts.base import STRICT, HullId
 from hullab.contracts.base import invalid as _invalid_errors
 from hullab.contracts.loading import LoadingParams
 
@@ -32,7 +32,7 @@ class CraftFields(BaseModel):
     """One craft: ``hull_id`` + ``loading``, or the direct Savitsky inputs; and its extras."""
 
     model_config = _Strict
-    hull_id: int | None = Field(None, description="stored hull; with loading, Savitsky's inputs are derived")
+    hull_id: HullId | None = Field(None, description="stored hull; with loading, Savitsky's inputs are derived")
     loading: LoadingParams | None = None
     displacement_kg: float | None = Field(None, gt=0, description="mass displacement [kg]")
     lcg_m: float | None = Field(None, gt=0, description="G forward of the transom, along the keel [m]")

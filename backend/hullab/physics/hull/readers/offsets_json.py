@@ -11,8 +11,9 @@
 
 Units are metres, axes those of :mod:`hullab.physics.axes`. Unknown keys are errors (a typo
 such as ``"y"`` for ``"y_m"`` must not pass silently). Errors name the JSON path, e.g.
-``stations[3].y_m[2]`` or ``[17].z_m``. ``NaN``/``Infinity`` literals (which Python's json
-accepts) are rejected at their path. Exact consecutive repeats are merged, as in the CSV.
+``stations[3].y_m[2]`` or ``[17].z_m``. ``NaN``/``Infinity`` literals, overflowing numbers and
+deep nesting are refused (:mod:`hullab.physics.strict_json`); ``metadata`` is checked by
+:mod:`..metadata`. Exact consecutive repeats are merged, as in the CSV.
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ from typing import Any
 
 import numpy as np
 
+from ...strict_json import JSONRefused, load_json
+from ..metadata import validate_metadata
 from ..types import Hull, HullError, Section
 from ..validate import validate_sections
 from .offsets_csv import COLUMNS, Point, decode_text, validated_sections
@@ -92,9 +95,11 @@ def read_offsets_json(data: bytes | str, name: str) -> Hull:
     """Read JSON offsets (stations layout or list of points) into a validated Hull."""
     text = decode_text(data)
     try:
-        doc = json.loads(text)
+        doc = load_json(text, brackets=True)
     except json.JSONDecodeError as exc:
         raise HullError("json", f"line {exc.lineno}, column {exc.colno}: {exc.msg}") from None
+    except JSONRefused as refused:
+        raise HullError(refused.loc, refused.reason) from None
     metadata: dict = {}
     if isinstance(doc, dict):
         _unknown_keys(doc, TOP_KEYS, "")
@@ -105,6 +110,7 @@ def read_offsets_json(data: bytes | str, name: str) -> Hull:
             if not isinstance(doc["metadata"], dict):
                 raise HullError("metadata", "must be an object")
             metadata = dict(doc["metadata"])
+            validate_metadata(metadata)
         json_name = doc.get("name")
         if json_name is not None and not isinstance(json_name, str):
             raise HullError("name", f"must be a string, got {json_name!r}")
