@@ -132,6 +132,23 @@ def test_frontend_and_plotly_are_served(client):
 
 
 @pytest.mark.parametrize("units, scale", [("m", 1.0), ("cm", 0.01), ("mm", 0.001)])
+def test_offsets_upload_in_each_offered_unit(client, units, scale):
+    """A 10 x 2 x 1 box as offsets (CSV and JSON) with its numbers written in m, cm and mm: the
+    stored hull is 10 x 2 x 1 m each time (rel 1e-12). The README offers units m|cm|mm for every
+    format; cm was refused for offsets."""
+    k = 1.0 / scale
+    rows = [(x, y, z) for x in (0.0, 5.0, 10.0) for y, z in ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0))]
+    csv_text = "x_m,y_m,z_m\n" + "".join(f"{x * k:g},{y * k:g},{z * k:g}\n" for x, y, z in rows)
+    json_text = json.dumps([{"x_m": x * k, "y_m": y * k, "z_m": z * k} for x, y, z in rows])
+    for fmt, text in (("offsets_csv", csv_text), ("json", json_text)):
+        r = client.post("/api/v1/hulls", files={"file": ("box", text.encode())},
+                        data={"format": fmt, "units": units})
+        assert r.status_code == 201, r.text
+        p = r.json()["particulars"]
+        assert (p["length_m"], p["breadth_m"], p["depth_m"]) == pytest.approx((10.0, 2.0, 1.0), rel=1e-12)
+
+
+@pytest.mark.parametrize("units, scale", [("m", 1.0), ("cm", 0.01), ("mm", 0.001)])
 def test_stl_upload_in_each_offered_unit(client, units, scale):
     """examples/box_hull.stl uploaded as metres, centimetres and millimetres (the upload form's
     three choices): length and breadth scale by 1, 0.01 and 0.001 exactly (rel 1e-9)."""

@@ -76,7 +76,7 @@ def shoot_study(page, base_url: str, scroll: str | None) -> None:
     page.click("#st-diagnose")
     page.wait_for_selector("#st-verdict", timeout=300_000)
     page.click("#st-candidates .st-cand >> nth=0 >> .st-add")
-    page.wait_for_function("document.getElementById('st-history-plot').dataset.ready === '1'"
+    page.wait_for_function("() => document.getElementById('st-history-plot').dataset.ready === '1'"
                            " && document.getElementById('st-history-plot').data[0].x.length === 2", timeout=180_000)
     page.wait_for_selector('#st-residual-plot[data-ready="1"]', timeout=60_000)
     if scroll == "diagnosis":  # the diagnosis of iteration 0 with its candidate cards
@@ -97,7 +97,7 @@ def shoot_studies(page, base_url: str) -> None:
     page.click("#ns-synth summary")
     page.wait_for_selector("#ns-synth .st-hidden-effect")
     page.check("#ns-h-roll-quadratic_damping")
-    page.wait_for_function("!document.querySelector('#st-table .badge.na:not(.st-demo)')", timeout=120_000)
+    page.wait_for_function("() => !document.querySelector('#st-table .badge.na:not(.st-demo)')", timeout=120_000)
     page.evaluate("window.scrollTo(0, 0)")  # a sticky top bar is captured where the page was scrolled
 
 

@@ -105,12 +105,12 @@ def test_hull_view_and_gz_job(page, base_url, tmp_path):
     page.fill("#hs-kg", str(KG))
     page.click("#hs-submit")
     page.wait_for_function(
-        "(() => { const td = document.querySelector('#hydro-table tr[data-key=\"gmt_m\"] td.num');"
-        " return td && td.textContent.trim() !== '—'; })()"
+        "() => { const td = document.querySelector('#hydro-table tr[data-key=\"gmt_m\"] td.num');"
+        " return td && td.textContent.trim() !== '—'; }"
     )
     page.wait_for_function(
-        f"(() => {{ const td = document.querySelector('#hydro-table tr[data-key=\"draft_m\"] td.num');"
-        f" return td && Math.abs(parseFloat(td.textContent) - {T}) < 1e-9; }})()"
+        f"() => {{ const td = document.querySelector('#hydro-table tr[data-key=\"draft_m\"] td.num');"
+        f" return td && Math.abs(parseFloat(td.textContent) - {T}) < 1e-9; }}"
     )
     gm_shown = table_value(page, "hydro-table", "gmt_m")
     assert gm_shown == pytest.approx(GM_BOX, rel=5e-3)

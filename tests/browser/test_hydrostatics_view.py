@@ -80,8 +80,8 @@ def compute(page) -> None:
     with page.expect_response(lambda r: re.search(r"/api/v1/hulls/\d+/hydrostatics\?", r.url) is not None):
         page.click("#hs-submit")
     page.wait_for_function(
-        "(() => !document.querySelector('#hs-submit').disabled"
-        " && document.querySelector('#hs-status').textContent === '')()"
+        "() => !document.querySelector('#hs-submit').disabled"
+        " && document.querySelector('#hs-status').textContent === ''"
     )
 
 

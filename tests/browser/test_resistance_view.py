@@ -140,7 +140,7 @@ def test_resistance_sweep_on_demo_v_hull(page, base_url):
 
     # x axis toggle: the same curve against knots.
     page.select_option("#res-xaxis", "kn")
-    page.wait_for_function("document.getElementById('res-power-plot').layout.xaxis.title.text.includes('[kn]')")
+    page.wait_for_function("() => document.getElementById('res-power-plot').layout.xaxis.title.text.includes('[kn]')")
     r_kn = next(t for t in plot_data(page, "res-power-plot") if t["name"] == "R_T total resistance")
     assert r_kn["x"] == pytest.approx(res["speed_kn"])
 

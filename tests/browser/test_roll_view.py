@@ -107,7 +107,7 @@ def test_roll_view_simulation_decay_chart_map(page, base_url):
     # ---- the seed 001 preset, then a short 1-DOF simulation.
     page.click("#rl-sim-preset-seed001")
     # the tuned speed comes from the API (GET /waves/regular): wait for the note that says how
-    page.wait_for_function("document.getElementById('rl-sim-preset-note').textContent.length > 0")
+    page.wait_for_function("() => document.getElementById('rl-sim-preset-note').textContent.length > 0")
     assert page.input_value("#rl-sim-wave-type") == "regular"
     assert float(page.input_value("#rl-sim-wave-len")) == L
     assert float(page.input_value("#rl-sim-wave-h")) == pytest.approx(0.0239 * L, rel=2e-3)

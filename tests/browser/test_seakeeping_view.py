@@ -122,7 +122,7 @@ def test_seakeeping_raos_and_msi_on_demo_wigley(page, base_url):
     assert lines[0].startswith("speed_mps,froude_number,heading_deg,omega_radps") and len(lines) == 1 + 2 * len(omega)
 
     page.select_option("#sk-rao-x", "lambda")
-    page.wait_for_function("document.getElementById('sk-heave-plot').layout.xaxis.title.text.includes('λ/L')")
+    page.wait_for_function("() => document.getElementById('sk-heave-plot').layout.xaxis.title.text.includes('λ/L')")
     lam = next(t for t in plot_data(page, "sk-heave-plot") if t["name"] and "°" in t["name"])
     assert lam["x"] == pytest.approx([w / L for w in res["wave_length_m"]], rel=1e-9)
     page.screenshot(path="/tmp/hullab_seakeeping_rao.png", full_page=True)

@@ -129,7 +129,7 @@ def test_demo_study_diagnose_add_undo(page, base_url):
 
     # ---- add it: iteration 1 with that effect, the error falls.
     page.click("#st-candidates .st-cand >> nth=0 >> .st-add")
-    page.wait_for_function(f"location.hash === '#/studies/{study_id}/1'", timeout=30_000)
+    page.wait_for_function(f"() => location.hash === '#/studies/{study_id}/1'", timeout=30_000)
     hist = wait_history(page, 2)
     study = api(base_url, f"/studies/{study_id}")
     it0, it1 = study["iterations"]
@@ -266,7 +266,7 @@ def test_regular_wave_runs_fill_the_rao_measurement(page, base_url):
     page.select_option("#ns-c-conditions-mode", "roll")
     page.evaluate("document.getElementById('ns-runs').open = true")
     page.set_input_files("#ns-runs-files", [{"name": n, "mimeType": "text/csv", "buffer": t.encode()} for n, t in runs])
-    page.wait_for_function("!document.getElementById('ns-runs-analyse').disabled")
+    page.wait_for_function("() => !document.getElementById('ns-runs-analyse').disabled")
     page.click("#ns-runs-analyse")
     page.wait_for_selector("#ns-runs-table tbody tr >> nth=3")
     page.wait_for_selector('#ns-runs-plot[data-ready="1"]')
@@ -280,8 +280,8 @@ def test_regular_wave_runs_fill_the_rao_measurement(page, base_url):
 
     page.fill("#ns-runs-table tbody tr >> nth=1 >> input.start", "50")
     page.locator("#ns-runs-table tbody tr >> nth=1 >> input.start").dispatch_event("change")
-    page.wait_for_function("(() => { const i = document.querySelector('#ns-runs-table tbody tr:nth-child(2) input.start');"
-                           " return i && Number(i.value) >= 50; })()")
+    page.wait_for_function("() => { const i = document.querySelector('#ns-runs-table tbody tr:nth-child(2) input.start');"
+                           " return i && Number(i.value) >= 50; }")
     body["runs"][1]["window_s"] = [50.0, ref["points"][1]["window_s"][1]]
     moved = httpx.post(f"{base_url}/api/v1/tank/regular-waves", json=body, timeout=30).json()
     assert moved["points"][1]["window_s"][0] >= 50.0

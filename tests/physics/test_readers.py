@@ -221,14 +221,22 @@ def test_json_syntax_and_point_list_errors():
 # ---------------------------------------------------------------------------------- dispatcher
 
 def test_read_hull_dispatch_and_errors():
-    """Reference: formats offsets_csv/json/stl; unknown format -> 'format'; units only for STL."""
-    assert len(read_hull(CSV.encode(), "offsets_csv", "a").sections) == 3
+    """Reference: formats offsets_csv/json/stl; unknown format -> 'format'; unknown unit ->
+    'units'; offsets in mm are the same hull at 1/1000 of every coordinate (exact)."""
+    metres = read_hull(CSV.encode(), "offsets_csv", "a")
+    assert len(metres.sections) == 3
     with pytest.raises(HullError) as e:
         read_hull(CSV.encode(), "iges", "a")
     assert e.value.location == "format"
     with pytest.raises(HullError) as e:
-        read_hull(CSV.encode(), "offsets_csv", "a", units="mm")
+        read_hull(CSV.encode(), "offsets_csv", "a", units="ft")
     assert e.value.location == "units"
+    mm = read_hull(CSV.encode(), "offsets_csv", "a", units="mm")
+    for a, b in zip(metres.sections, mm.sections):
+        assert b.x == pytest.approx(a.x * 1e-3, rel=1e-15)
+        np.testing.assert_allclose(b.y, a.y * 1e-3, rtol=1e-15)
+        np.testing.assert_allclose(b.z, a.z * 1e-3, rtol=1e-15)
+    assert mm.metadata["units"] == "mm" and any("mm" in w for w in mm.metadata["warnings"])
 
 
 # ---------------------------------------------------------------------------------- STL

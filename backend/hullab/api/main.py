@@ -17,9 +17,10 @@ from hullab.services.runtime import job_sender, prepare_database, seed_demo_stud
 
 from .body_guard import BodyGuard
 from .docs import install_docs, publish_result_models
-from .uploads import MULTIPART_OVERHEAD_BYTES
 from .errors import PROBLEM_RESPONSES, install_error_handlers
 from .responses import SafeJSONResponse
+from .security_headers import SecurityHeaders
+from .uploads import MULTIPART_OVERHEAD_BYTES
 from .routes import demo_studies as demo_studies_routes
 from .routes import effects, health, hulls, jobs, studies, tank, waves
 
@@ -53,6 +54,7 @@ def create_app(settings: Settings | None = None,
     # JSON escapes every newline of an inline file: twice the file limit, and room for the form.
     app.add_middleware(BodyGuard, json_limit=settings.max_json_bytes, upload_paths=UPLOAD_PATHS,
                        upload_limit=2 * settings.max_upload_bytes + MULTIPART_OVERHEAD_BYTES)
+    app.add_middleware(SecurityHeaders)  # outermost: on every answer, the guard's refusals too
 
     api = APIRouter(prefix=API_PREFIX)
     for module in (health, hulls, jobs, effects, studies, tank, waves, demo_studies_routes):

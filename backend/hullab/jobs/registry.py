@@ -14,6 +14,8 @@ from typing import TYPE_CHECKING, Protocol
 
 import pydantic
 
+from hullab.contracts.csv_cells import neutralised_csv
+
 if TYPE_CHECKING:
     from hullab.physics.hull.types import Hull
 
@@ -120,7 +122,7 @@ def columns_to_csv(result: dict) -> str:
 
 
 def result_to_csv(kind_name: str, result: dict) -> str:
+    """The kind's CSV (or the default), with formula-like text cells neutralised."""
     kind = KINDS.get(kind_name)
-    if kind is not None and kind.to_csv is not None:
-        return kind.to_csv(result)
-    return columns_to_csv(result)
+    text = kind.to_csv(result) if kind is not None and kind.to_csv is not None else columns_to_csv(result)
+    return neutralised_csv(text)

@@ -14,6 +14,7 @@ from sqlalchemy.orm import Session
 
 from hullab.contracts.base import MAX_ID
 from hullab.contracts.hulls import GenerateHullRequest
+from hullab.contracts.csv_cells import neutralised_csv
 from hullab.contracts.jsonsafe import to_jsonable
 from hullab.db.hulls import add_hull, hull_from_record
 from hullab.db.models import HullRecord, as_utc
@@ -212,7 +213,7 @@ def hydrostatics_columns(session: Session, hull_id: int, *, draft_min_m: float, 
 
 
 def as_csv(columns: dict[str, list]) -> str:
-    return columns_to_csv(columns)
+    return neutralised_csv(columns_to_csv(columns))
 
 
 def generators() -> dict:

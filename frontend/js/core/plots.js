@@ -68,10 +68,16 @@ const CONFIG = {
 
 // ---------- CSV ----------
 
+/** A text cell that a spreadsheet would run as a formula (=, +, -, @, tab, CR first) gets a
+ * leading apostrophe; numbers stay numbers. The server's CSVs do the same. */
+export function neutralCell(s) {
+  return /^[=+\-@\t\r]/.test(s) && !(s.trim() !== "" && Number.isFinite(Number(s))) ? `'${s}` : s;
+}
+
 function csvCell(v) {
   if (v === null || v === undefined || (typeof v === "number" && !Number.isFinite(v))) return "";
-  const s = String(v);
-  return /[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
+  const s = typeof v === "number" ? String(v) : neutralCell(String(v));
+  return /[",\n\r]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
 }
 
 export function toCsv(header, rows) {
@@ -148,5 +154,5 @@ export function purge(el) {
 /** User text (a record label, a point name) made safe for Plotly's names, titles and hover
  * templates, which read a subset of HTML and %{...} placeholders. */
 export function plotText(s) {
-  return String(s).replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&quot;").replace(/%/g, "&#37;");
+  return String(s).replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;").replace(/"/g, "&#34;").replace(/%/g, "&#37;");
 }

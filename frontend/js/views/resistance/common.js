@@ -1,7 +1,7 @@
 // What the resistance view's parts share: limits, colours, regimes, units and the case list.
 
 import { isNum, inp } from "../../core/ui.js";
-import { COLORS } from "../../core/plots.js";
+import { COLORS, plotText } from "../../core/plots.js";
 
 export const MAX_SPEEDS = 200;
 
@@ -89,7 +89,7 @@ export function xOf(c, axis) {
 
 /** A trace name: the label of the craft only when several are compared. */
 export function tname(what, c, cases) {
-  return cases.length > 1 ? `${what} — ${c.label}` : what;
+  return cases.length > 1 ? `${what} — ${plotText(c.label)}` : what;
 }
 
 function multi(cases) {

@@ -1,7 +1,7 @@
 // The resistance plots: power, running attitude, drag components and the porpoising chart.
 
 import { fmt, isNum, escapeHtml } from "../../core/ui.js";
-import { renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
+import { renderPlot, baseLayout, axisTitle, COLORS, toCsv, plotText } from "../../core/plots.js";
 import { REGIMES, PORPOISING, X_AXES, COMPONENTS, arr, num, scaled, xOf, tname } from "./common.js";
 
 /** Hover text of a speed's warnings (wrapped at ~70 characters). */
@@ -51,7 +51,7 @@ function warningTrace(c, xs, ys, yaxis) {
     name: "⚠ speeds with warnings (hover)", legendgroup: "warnings", showlegend: c.index === 0,
     marker: { symbol: "triangle-up-open", size: 11, color: "#d08a00", line: { width: 1.6, color: "#d08a00" } },
     text: idx.map((i) => warnHover(arr(ws[i]))),
-    hovertemplate: `<b>${escapeHtml(c.label)}</b><br>%{text}<extra></extra>`, csv: false,
+    hovertemplate: `<b>${plotText(c.label)}</b><br>%{text}<extra></extra>`, csv: false,
   };
 }
 
@@ -61,20 +61,20 @@ export function drawPower(card, cases, axis, fu, pu) {
   for (const c of cases) {
     const x = xOf(c, axis);
     const R = scaled(c.resistance_N, fu.k);
-    const hoverR = arr(c.regime).map((r, i) => `${escapeHtml(c.label)}<br>regime: ${REGIMES[r] ? REGIMES[r].text : r}${arr(c.warnings)[i] && arr(c.warnings)[i].length ? `<br>⚠ ${arr(c.warnings)[i].length} warning(s)` : ""}`);
+    const hoverR = arr(c.regime).map((r, i) => `${plotText(c.label)}<br>regime: ${REGIMES[r] ? REGIMES[r].text : r}${arr(c.warnings)[i] && arr(c.warnings)[i].length ? `<br>⚠ ${arr(c.warnings)[i].length} warning(s)` : ""}`);
     const grp = `case-${c.index}`;
     traces.push({
-      x, y: R, type: "scatter", mode: "lines+markers", name: cases.length > 1 ? c.label : "R_T total resistance", legendgroup: grp,
+      x, y: R, type: "scatter", mode: "lines+markers", name: cases.length > 1 ? plotText(c.label) : "R_T total resistance", legendgroup: grp,
       line: { color: c.color, width: 2.4 }, marker: { size: 5, symbol: c.symbol }, text: hoverR,
       hovertemplate: `%{text}<br>${ax.hover}<br>R_T = %{y:.4g} ${fu.unit}<extra></extra>`,
     });
     traces.push({
       x, y: scaled(c.effective_power_W, pu.k), yaxis: "y2", type: "scatter", mode: "lines", name: tname("P_E effective power", c, cases), legendgroup: grp, showlegend: cases.length === 1,
-      line: { color: c.color, width: 1.6, dash: "dash" }, hovertemplate: `${escapeHtml(c.label)}<br>${ax.hover}<br>P_E = %{y:.4g} ${pu.unit}<extra></extra>`,
+      line: { color: c.color, width: 1.6, dash: "dash" }, hovertemplate: `${plotText(c.label)}<br>${ax.hover}<br>P_E = %{y:.4g} ${pu.unit}<extra></extra>`,
     });
     traces.push({
       x, y: scaled(c.delivered_power_W, pu.k), yaxis: "y2", type: "scatter", mode: "lines", name: tname("P_D delivered power", c, cases), legendgroup: grp, showlegend: cases.length === 1,
-      line: { color: c.color, width: 1.6, dash: "dot" }, hovertemplate: `${escapeHtml(c.label)}<br>${ax.hover}<br>P_D = %{y:.4g} ${pu.unit}<extra></extra>`,
+      line: { color: c.color, width: 1.6, dash: "dot" }, hovertemplate: `${plotText(c.label)}<br>${ax.hover}<br>P_D = %{y:.4g} ${pu.unit}<extra></extra>`,
     });
     const wt = warningTrace(c, x, R, "y");
     if (wt) traces.push(wt);
@@ -106,14 +106,14 @@ export function drawAttitude(card, cases, axis) {
     const grp = `case-${c.index}`;
     const trim = arr(c.trim_deg).map(num);
     traces.push({
-      x, y: trim, type: "scatter", mode: "lines+markers", name: cases.length > 1 ? c.label : "τ trim", legendgroup: grp,
+      x, y: trim, type: "scatter", mode: "lines+markers", name: cases.length > 1 ? plotText(c.label) : "τ trim", legendgroup: grp,
       line: { color: c.color, width: 2.2 }, marker: { size: 5, symbol: c.symbol },
-      hovertemplate: `${escapeHtml(c.label)}<br>${ax.hover}<br>trim τ = %{y:.3f}°<extra></extra>`,
+      hovertemplate: `${plotText(c.label)}<br>${ax.hover}<br>trim τ = %{y:.3f}°<extra></extra>`,
     });
     traces.push({
       x, y: arr(c.critical_trim_deg).map(num), type: "scatter", mode: "lines", name: tname("τc porpoising limit", c, cases), legendgroup: grp, showlegend: cases.length === 1,
       line: { color: c.color, width: 1.2, dash: "longdashdot" }, opacity: 0.7,
-      hovertemplate: `${escapeHtml(c.label)}<br>${ax.hover}<br>critical trim τc = %{y:.2f}°<extra></extra>`,
+      hovertemplate: `${plotText(c.label)}<br>${ax.hover}<br>critical trim τc = %{y:.2f}°<extra></extra>`,
     });
     const sink = arr(c.sinkage_m).map(num);
     if (sink.some(isNum)) {
@@ -121,7 +121,7 @@ export function drawAttitude(card, cases, axis) {
       traces.push({
         x, y: sink, yaxis: "y2", type: "scatter", mode: "lines", name: tname("sinkage", c, cases), legendgroup: grp, showlegend: cases.length === 1,
         line: { color: c.color, width: 1.6, dash: "dash" },
-        hovertemplate: `${escapeHtml(c.label)}<br>${ax.hover}<br>sinkage of G = %{y:.4f} m (down +)<extra></extra>`,
+        hovertemplate: `${plotText(c.label)}<br>${ax.hover}<br>sinkage of G = %{y:.4f} m (down +)<extra></extra>`,
       });
     }
     const wt = warningTrace(c, x, trim, "y");
@@ -255,11 +255,11 @@ export function drawPorpoising(card, cases) {
     const labels = !several && nPts <= 16;
     traces.push({
       x: idx.map((i) => px[i]), y: idx.map((i) => tr[i]), type: "scatter", mode: labels ? "markers+text" : "markers",
-      name: several ? c.label : "operating points (speed)",
+      name: several ? plotText(c.label) : "operating points (speed)",
       marker: { size: 10, symbol: c.symbol, color: idx.map((i) => (PORPOISING[verdicts[i]] || PORPOISING.unknown).color), line: { color: several ? c.color : COLORS.ink, width: several ? 2 : 1.2 } },
       text: idx.map((i) => `${fmt(c.speed_kn[i], { sig: 3 })} kn`), textposition: "top center", textfont: { size: 10, color: COLORS.muted },
       customdata: idx.map((i) => [fmt(c.speed_kn[i], { sig: 3 }), (PORPOISING[verdicts[i]] || PORPOISING.unknown).text, fmt(arr(c.critical_trim_deg)[i], { sig: 3 }), fmt(arr(c.porpoising_margin_deg)[i], { sig: 3 })]),
-      hovertemplate: `${escapeHtml(c.label)}<br>V = %{customdata[0]} kn<br>√(CLβ/2) = %{x:.3f}, τ = %{y:.2f}°<br>τc = %{customdata[2]}°, margin τc − τ = %{customdata[3]}°<br><b>%{customdata[1]}</b><extra></extra>`,
+      hovertemplate: `${plotText(c.label)}<br>V = %{customdata[0]} kn<br>√(CLβ/2) = %{x:.3f}, τ = %{y:.2f}°<br>τc = %{customdata[2]}°, margin τc − τ = %{customdata[3]}°<br><b>%{customdata[1]}</b><extra></extra>`,
     });
   }
   // Legend of the verdict colours.

@@ -1,7 +1,7 @@
 // MSI results: deck points' accelerations and MSI, the spectra, the regular-wave curves and the heat map.
 
-import { h, fmt, DASH, isNum, escapeHtml, placeholderCard } from "../../core/ui.js";
-import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv } from "../../core/plots.js";
+import { h, fmt, DASH, isNum, placeholderCard } from "../../core/ui.js";
+import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv, plotText } from "../../core/plots.js";
 import { SPECTRA, arr, num, toolbar, links, warningsCard, addWarning, conventionsBlock, hdg, speedLabel } from "./common.js";
 import { drawMap } from "./index.js";
 
@@ -142,9 +142,9 @@ function drawSpectra(card, res, pts) {
   }];
   for (const p of pts) {
     traces.push({
-      x: w, y: arr(p.acceleration_spectrum).map(num), type: "scatter", mode: "lines", yaxis: "y2", name: `S_a at ${p.label}`,
+      x: w, y: arr(p.acceleration_spectrum).map(num), type: "scatter", mode: "lines", yaxis: "y2", name: `S_a at ${plotText(p.label)}`,
       line: { color: p.color, width: 2 },
-      hovertemplate: `${escapeHtml(p.label)}<br>ω = %{x:.3f} rad/s<br>S_a = %{y:.4g} (m/s²)²s/rad<extra></extra>`,
+      hovertemplate: `${plotText(p.label)}<br>ω = %{x:.3f} rad/s<br>S_a = %{y:.4g} (m/s²)²s/rad<extra></extra>`,
     });
   }
   const layout = baseLayout({
@@ -177,16 +177,16 @@ function drawMsiCurves(card, res, pts, yMode, exposure) {
     const ok = (i) => !(w[i] > wBreak);
     const yy = order.map((i) => num(y[i]));
     ys.push(...order.filter(ok).map((i) => num(y[i])).filter(isNum));
-    const hover = `${escapeHtml(p.label)}<br>|ω_e| = %{x:.3f} rad/s<br>${yMode === "msi" ? "MSI = %{y:.3g} %" : "ā = %{y:.4g} m/s²"}`;
+    const hover = `${plotText(p.label)}<br>|ω_e| = %{x:.3f} rad/s<br>${yMode === "msi" ? "MSI = %{y:.3g} %" : "ā = %{y:.4g} m/s²"}`;
     // Solid where the regular wave can exist; dotted where it would break (with one shared point).
     const part = (keep) => order.map((i, k) => (keep(i) || (k > 0 && keep(order[k - 1])) || (k + 1 < order.length && keep(order[k + 1])) ? yy[k] : null));
     traces.push({
-      x: order.map((i) => we[i]), y: steep.length ? part(ok) : yy, type: "scatter", mode: monotonic ? "lines" : "markers", name: p.label, legendgroup: p.label,
+      x: order.map((i) => we[i]), y: steep.length ? part(ok) : yy, type: "scatter", mode: monotonic ? "lines" : "markers", name: plotText(p.label), legendgroup: p.label,
       line: { color: p.color, width: 2.2 }, marker: { size: 4, color: p.color }, connectgaps: false, hovertemplate: `${hover}<extra></extra>`,
     });
     if (steep.length) {
       traces.push({
-        x: order.map((i) => we[i]), y: part((i) => !ok(i)), type: "scatter", mode: monotonic ? "lines" : "markers", name: `${p.label} (breaking waves)`, legendgroup: p.label, showlegend: false,
+        x: order.map((i) => we[i]), y: part((i) => !ok(i)), type: "scatter", mode: monotonic ? "lines" : "markers", name: `${plotText(p.label)} (breaking waves)`, legendgroup: p.label, showlegend: false,
         line: { color: p.color, width: 1.4, dash: "dot" }, marker: { size: 3, color: p.color }, connectgaps: false, hovertemplate: `${hover}<br>wave steeper than 1/7: breaks<extra></extra>`, csv: false,
       });
     }
@@ -229,7 +229,7 @@ function drawMsiCurves(card, res, pts, yMode, exposure) {
       traces.push({
         x: ip.map((p) => p.mean_encounter_frequency_radps), y: ip.map((p) => p.mean_abs_vertical_acceleration_mps2), type: "scatter", mode: "markers",
         name: "irregular sea: ā at ω̄e", marker: { symbol: "diamond", size: 11, color: ip.map((p) => p.color), line: { color: COLORS.ink, width: 1 } },
-        text: ip.map((p) => p.label), hovertemplate: "%{text} (irregular sea)<br>ω̄e = %{x:.3f} rad/s<br>ā = %{y:.4g} m/s²<extra></extra>", csv: false,
+        text: ip.map((p) => plotText(p.label)), hovertemplate: "%{text} (irregular sea)<br>ω̄e = %{x:.3f} rad/s<br>ā = %{y:.4g} m/s²<extra></extra>", csv: false,
       });
       yTop = Math.max(yTop, 1.15 * Math.max(...ip.map((p) => p.mean_abs_vertical_acceleration_mps2)));
     }
