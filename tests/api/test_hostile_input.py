@@ -165,3 +165,48 @@ def test_an_error_echoes_a_bounded_excerpt_of_the_input(client):
     body = assert_problem(r, 422, "kind", "more characters")
     assert len(r.content) < 10_000, len(r.content)
     assert all(len(e["msg"]) < 1000 for e in body["errors"])
+
+
+@pytest.fixture
+def big_upload_client(tmp_path):
+    app = create_app(Settings(data_dir=tmp_path / "d", broker_url="memory://", seed_demo_hulls=False,
+                              max_upload_bytes=8 * 1024 * 1024), enqueue=lambda job_id: None)
+    with TestClient(app) as client:
+        yield client, app
+
+
+def test_hull_size_limits_name_the_limit_and_the_row(big_upload_client):
+    """A 10^6-row offsets CSV was accepted (and then slowed every list). Past MAX_POINTS the
+    upload is a 422 at the first row over, naming the limit; past MAX_STATIONS likewise; nothing
+    is stored."""
+    from hullab.physics.hull.limits import MAX_POINTS, MAX_STATIONS
+
+    client, _ = big_upload_client
+    n = MAX_POINTS + 1
+    rows = "".join(f"{i // 3},{(0, 1, 1)[i % 3]},{(0, 0, 1)[i % 3]}\n" for i in range(n))
+    r = client.post("/api/v1/hulls", files={"file": ("big.csv", ("x_m,y_m,z_m\n" + rows).encode())},
+                    data={"format": "offsets_csv"})
+    assert_problem(r, 422, f"line {n + 1}", str(MAX_POINTS), "MAX_POINTS")
+    stations = [{"x_m": float(i), "y_m": [0.0, 1.0], "z_m": [0.0, 1.0]} for i in range(MAX_STATIONS + 1)]
+    r = client.post("/api/v1/hulls", files={"file": ("many.json", json.dumps({"stations": stations}).encode())},
+                    data={"format": "json"})
+    assert_problem(r, 422, f"{MAX_STATIONS + 1} stations", "MAX_STATIONS")
+    assert client.get("/api/v1/hulls").json()["hulls"] == []
+
+
+def test_the_library_list_reads_stored_summaries_not_geometry(big_upload_client):
+    """GET /hulls rebuilt every hull's geometry (0.9 s per client with one big hull). The list now
+    reads the summary stored at upload: with the stored geometry blanked behind its back, the
+    list still gives the particulars of the 10 x 2 x 1 m box (exact)."""
+    from sqlalchemy import text
+
+    client, app = big_upload_client
+    created = client.post("/api/v1/hulls", json={"generator": "box", "name": "box",
+                                                 "parameters": {"length_m": 10, "breadth_m": 2, "depth_m": 1}})
+    assert created.status_code == 201, created.text
+    with app.state.database.engine.begin() as connection:
+        connection.execute(text("UPDATE hulls SET geometry = '{}'"))
+    listed = client.get("/api/v1/hulls").json()["hulls"]
+    p = listed[0]["particulars"]
+    assert (p["length_m"], p["breadth_m"], p["depth_m"]) == (10.0, 2.0, 1.0)
+    assert listed[0]["metadata"]["generator"] == "box"

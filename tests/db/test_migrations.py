@@ -12,7 +12,7 @@ from hullab.db.base import Base
 from hullab.db.models import Job, JobPart
 from hullab.db.session import MIGRATIONS_DIR, Database
 
-HEAD = "0004_study_records"
+HEAD = "0005_hull_summary"
 
 
 def _schema(engine) -> dict:
@@ -138,4 +138,36 @@ def test_0004_keeps_the_studies_of_a_0003_database(tmp_path):
         session.add(Study(name="two", hull_id=1, kind="gz", conditions={}, measurement={},
                           records=[{"label": "a", "conditions": {}, "measurement": {}}]))
         session.commit()
+    _assert_schema_is_the_models(database.engine, tmp_path)
+
+
+def test_0005_gives_the_hulls_of_a_0004_database_their_summary(tmp_path):
+    """A 0004 installation with a stored hull reaches head: the hull gets ``summary`` NULL, and
+    the first library list computes it from the geometry and stores it (particulars exact: the
+    box of tests/conftest.py, L 10 m, B 2 m, D 1 m), so later lists never read geometry. Fails if
+    the column is NOT NULL or the list skips (or crashes on) a hull without a summary."""
+    import json
+
+    from hullab.db.hulls import hull_geometry
+    from hullab.db.models import HullRecord
+    from hullab.services.hulls import list_all
+    from tests.conftest import box_hull
+
+    database = Database(f"sqlite:///{tmp_path / 'old.sqlite'}")
+    _alembic(database, command.upgrade, "0004_study_records")
+    geometry = json.dumps(hull_geometry(box_hull())).replace("'", "''")
+    _execute(database, "INSERT INTO hulls (id, name, source, geometry, content_hash, created_at) VALUES "
+                       f"(1, 'old box', 'test', '{geometry}', 'x', '2026-01-01 00:00:00')")
+
+    database.init_schema()
+
+    assert _revision(database) == HEAD
+    with database.session() as session:
+        assert session.get(HullRecord, 1).summary is None
+        listed = list_all(session)["hulls"]
+    assert [h["name"] for h in listed] == ["old box"]
+    p = listed[0]["particulars"]
+    assert (p["length_m"], p["breadth_m"], p["depth_m"], p["n_stations"]) == (10.0, 2.0, 1.0, 11)
+    with database.session() as session:
+        assert session.get(HullRecord, 1).summary["particulars"] == p
     _assert_schema_is_the_models(database.engine, tmp_path)

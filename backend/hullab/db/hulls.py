@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 from sqlalchemy import func, select
-from sqlalchemy.orm import Session
+from sqlalchemy.orm import Session, defer
 
 from hullab.physics.hull.library import demo_hulls
 from hullab.physics.hull.types import Hull, HullError
@@ -21,11 +21,20 @@ def hull_geometry(hull: Hull) -> dict:
     return to_jsonable(hull.to_dict())
 
 
+def hull_summary(hull: Hull) -> dict:
+    """What the library list shows of a hull: its particulars and metadata."""
+    particulars = {"length_m": hull.length, "breadth_m": 2.0 * hull.max_half_breadth,
+                   "depth_m": hull.depth, "n_stations": len(hull.sections)}
+    if "draft_m" in hull.metadata:
+        particulars["draft_m"] = hull.metadata["draft_m"]
+    return to_jsonable({"particulars": particulars, "metadata": hull.metadata})
+
+
 def add_hull(session: Session, hull: Hull, source: str) -> HullRecord:
     """Add ``hull`` to the session (flushed, not committed) and return its record."""
     geometry = hull_geometry(hull)
     record = HullRecord(name=hull.name, source=source, geometry=geometry,
-                        content_hash=sha256_hex(geometry))
+                        content_hash=sha256_hex(geometry), summary=hull_summary(hull))
     session.add(record)
     session.flush()
     return record
@@ -33,6 +42,21 @@ def add_hull(session: Session, hull: Hull, source: str) -> HullRecord:
 
 def hull_from_record(record: HullRecord) -> Hull:
     return Hull.from_dict(record.geometry)
+
+
+def summary_rows(session: Session) -> list[tuple[HullRecord, dict]]:
+    """Every hull with its stored summary, in id order, without loading geometry; a row stored
+    before summaries existed gets its summary now (once)."""
+    records = session.scalars(select(HullRecord).options(defer(HullRecord.geometry))
+                              .order_by(HullRecord.id)).all()
+    rows = []
+    for record in records:
+        if record.summary is None:
+            record.summary = hull_summary(hull_from_record(record))
+        rows.append((record, record.summary))
+    if session.dirty:
+        session.commit()
+    return rows
 
 
 def load_hull(session: Session, hull_id: int) -> Hull | None:

@@ -41,6 +41,8 @@ class HullRecord(Base):
     geometry: Mapped[dict[str, Any]]
     #: sha256 of the canonical geometry JSON; part of every job's params hash.
     content_hash: Mapped[str] = mapped_column(String(64))
+    #: {particulars, metadata}, written at upload, so that listing hulls never reads geometry.
+    summary: Mapped[dict[str, Any] | None] = mapped_column(default=None)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
 
 

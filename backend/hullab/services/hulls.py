@@ -9,14 +9,13 @@ import logging
 from typing import Any
 
 from pydantic import ValidationError
-from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from hullab.contracts.base import MAX_ID
 from hullab.contracts.hulls import GenerateHullRequest
 from hullab.contracts.csv_cells import neutralised_csv
 from hullab.contracts.jsonsafe import to_jsonable
-from hullab.db.hulls import add_hull, hull_from_record
+from hullab.db.hulls import add_hull, hull_from_record, hull_summary, summary_rows
 from hullab.db.models import HullRecord, as_utc
 from hullab.db.session import Database
 from hullab.jobs.registry import columns_to_csv
@@ -59,18 +58,11 @@ def get_hull(session: Session, hull_id: int) -> Hull:
     return hull_from_record(get_record(session, hull_id))
 
 
-def _particulars(hull: Hull) -> dict[str, Any]:
-    particulars: dict[str, Any] = {"length_m": hull.length, "breadth_m": 2.0 * hull.max_half_breadth,
-                                   "depth_m": hull.depth, "n_stations": len(hull.sections)}
-    if "draft_m" in hull.metadata:
-        particulars["draft_m"] = hull.metadata["draft_m"]
-    return particulars
-
-
-def summary(record: HullRecord, hull: Hull | None = None) -> dict[str, Any]:
-    hull = hull or hull_from_record(record)
-    return {"id": record.id, "name": record.name, "source": record.source, "particulars": _particulars(hull),
-            "metadata": hull.metadata, "created_at": as_utc(record.created_at)}
+def summary(record: HullRecord, stored: dict | None = None) -> dict[str, Any]:
+    """The list entry of a hull: id, name, source, particulars, metadata, created_at."""
+    stored = stored or record.summary or hull_summary(hull_from_record(record))
+    return {"id": record.id, "name": record.name, "source": record.source, **stored,
+            "created_at": as_utc(record.created_at)}
 
 
 # ---- creating ------------------------------------------------------------------------------------
@@ -117,13 +109,13 @@ def store(database: Database, hull: Hull, source: str) -> dict:
     with database.session() as session:
         record = add_hull(session, hull, source)
         session.commit()
-        return summary(record, hull)
+        return summary(record)
 
 
 # ---- reading and deleting ------------------------------------------------------------------------
 
 def list_all(session: Session) -> dict:
-    return {"hulls": [summary(r) for r in session.scalars(select(HullRecord).order_by(HullRecord.id))]}
+    return {"hulls": [summary(record, stored) for record, stored in summary_rows(session)]}
 
 
 def detail(session: Session, hull_id: int) -> dict:
@@ -131,7 +123,7 @@ def detail(session: Session, hull_id: int) -> dict:
     metadata has one."""
     record = get_record(session, hull_id)
     hull = hull_from_record(record)
-    out = summary(record, hull)
+    out = summary(record, hull_summary(hull))
     out["sections"] = [{"x_m": s.x, "y_m": s.y.tolist(), "z_m": s.z.tolist()} for s in hull.sections]
     out["defaults"] = {"sea": design_sea(hull.length)}  # for the forms: scaled to this hull
     out["hydrostatics"] = None

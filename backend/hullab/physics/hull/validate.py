@@ -28,6 +28,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from .limits import check_station_counts
 from .types import HullError, Section
 
 #: ``locate(station, point, field)`` -> location text of a HullError. ``station`` is the
@@ -135,6 +136,7 @@ def validate_sections(sections: Sequence[Section], locate: Locator = json_locato
     if len(sections) < 3:
         raise HullError(locate(None, None, None),
                         f"a hull needs at least 3 stations, got {len(sections)}")
+    check_station_counts(len(sections), [len(s.y) for s in sections], locate(None, None, None))
     for i, s in enumerate(sections):
         validate_section(s, i, locate)
     xs = np.array([s.x for s in sections], dtype=float)

@@ -28,6 +28,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from ..limits import check_point_count
 from ..types import Hull, HullError, Section
 from ..validate import validate_sections
 
@@ -162,6 +163,7 @@ def read_offsets_csv(data: bytes | str, name: str) -> Hull:
         if len(row) != len(header):
             raise HullError(f"line {line}", f"expected {len(header)} values, got {len(row)}")
         x, y, z = (_parse_number(row[index[c]], line, c) for c in COLUMNS)
+        check_point_count(len(points) + 1, f"line {line}")
         points.append((x, y, z, line))
     if header is None:
         raise HullError("file", "empty: no header line x_m,y_m,z_m")

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from ...strict_json import JSONRefused, load_json
+from ..limits import check_point_count
 from ..metadata import validate_metadata
 from ..types import Hull, HullError, Section
 from ..validate import validate_sections
@@ -69,9 +70,12 @@ def _from_stations(doc: dict) -> list[Section]:
     if not isinstance(stations, list):
         raise HullError("stations", f"must be a list, got {type(stations).__name__}")
     out: list[Section] = []
+    n_points = 0
     for i, st in enumerate(stations):
         p = f"stations[{i}]"
         _object_with(st, STATION_KEYS, p)
+        n_points += len(st["y_m"]) if isinstance(st["y_m"], list) else 0
+        check_point_count(n_points, p)
         x = _number(st["x_m"], f"{p}.x_m")
         cols = {}
         for k in ("y_m", "z_m"):
@@ -116,6 +120,7 @@ def read_offsets_json(data: bytes | str, name: str) -> Hull:
             raise HullError("name", f"must be a string, got {json_name!r}")
         validate_sections(sections)
     elif isinstance(doc, list):
+        check_point_count(len(doc), f"[{len(doc) - 1}]")
         points: list[Point] = []
         for i, pt in enumerate(doc):
             p = f"[{i}]"

@@ -38,6 +38,7 @@ import io
 import numpy as np
 import trimesh
 
+from ..limits import check_triangles
 from ..types import Hull, HullError, Section
 from ..validate import validate_sections
 
@@ -59,6 +60,7 @@ def _load(data: bytes) -> trimesh.Trimesh:
         raise HullError("file", f"not a readable STL file: {exc}") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise HullError("file", "not a readable STL file: no triangles found")
+    check_triangles(len(mesh.faces))
     if not np.all(np.isfinite(mesh.vertices)):
         raise HullError("file", "STL contains NaN or infinite coordinates")
     return mesh
