@@ -59,6 +59,50 @@ def stop_worker_process(process: subprocess.Popen, timeout_s: float = WORKER_STO
         process.wait()
 
 
+class WorkerSupervisor:
+    """Keeps ``serve``'s worker process alive: a worker that exits (killed, crashed, out of
+    memory) is reaped and started again, after a back-off that doubles from 1 s to 30 s while
+    restarts keep failing quickly and resets once a worker has lived a minute. The jobs it left
+    running are recovered by the new worker's first heartbeat (:mod:`hullab.jobs.recovery`)."""
+
+    MIN_BACKOFF_S, MAX_BACKOFF_S, HEALTHY_AFTER_S = 1.0, 30.0, 60.0
+
+    def __init__(self, settings: Settings, concurrency: int):
+        self._settings, self._concurrency = settings, concurrency
+        self._stop = threading.Event()
+        self._lock = threading.Lock()
+        self.restarts = 0
+        self.process = start_worker_process(settings, concurrency)
+        self._started_at = time.monotonic()
+        self._thread = threading.Thread(target=self._watch, name="hullab-worker-supervisor", daemon=True)
+        self._thread.start()
+
+    def _watch(self) -> None:
+        backoff = self.MIN_BACKOFF_S
+        while not self._stop.wait(0.5):
+            code = self.process.poll()  # reaps the child: no zombie is left behind
+            if code is None:
+                if time.monotonic() - self._started_at > self.HEALTHY_AFTER_S:
+                    backoff = self.MIN_BACKOFF_S
+                continue
+            log.warning("worker process %d exited with %s; restarting in %.0f s", self.process.pid, code, backoff)
+            if self._stop.wait(backoff):
+                return
+            with self._lock:
+                if self._stop.is_set():
+                    return
+                self.process = start_worker_process(self._settings, self._concurrency)
+                self._started_at = time.monotonic()
+                self.restarts += 1
+            backoff = min(2 * backoff, self.MAX_BACKOFF_S)
+
+    def stop(self) -> None:
+        with self._lock:
+            self._stop.set()
+        self._thread.join(timeout=5)
+        stop_worker_process(self.process)
+
+
 def _health(url: str) -> dict | None:
     """The health document, also when it comes with 503 (not ready); None if nothing answers."""
     try:
@@ -98,7 +142,7 @@ def serve(args: argparse.Namespace) -> int:
 
     settings = _settings(args)
     app = create_app(settings)  # creates the data dir, the schema and the demo hulls first
-    worker = start_worker_process(settings, args.workers_concurrency)
+    worker = WorkerSupervisor(settings, args.workers_concurrency)
     url = f"http://{args.host}:{args.port}/"
     stop = threading.Event()
     threading.Thread(target=_announce_when_healthy, args=(url, stop), daemon=True).start()
@@ -110,7 +154,7 @@ def serve(args: argparse.Namespace) -> int:
         server.run()  # returns on Ctrl-C / SIGTERM (uvicorn handles both)
     finally:
         stop.set()
-        stop_worker_process(worker)
+        worker.stop()
     return 0 if server.started else 1
 
 

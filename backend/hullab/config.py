@@ -27,6 +27,10 @@ class Settings(BaseSettings):
     max_upload_bytes: int = 20 * 1024 * 1024
     #: Every JSON body outside the upload routes (a job's params, an iteration, a synthesis).
     max_json_bytes: int = 1024 * 1024
+    #: Seconds without a lease beat after which a running job counts as orphaned (jobs/lease.py).
+    job_lease_s: float = 20.0
+    #: Seconds after which the broker hands out again a message taken but never acknowledged.
+    visibility_timeout_s: float = 60.0
     frontend_dir: Path = DEFAULT_FRONTEND_DIR
     seed_demo_hulls: bool = True
 
@@ -51,6 +55,8 @@ class Settings(BaseSettings):
             "HULLAB_BROKER_URL": self.broker_url,
             "HULLAB_MAX_UPLOAD_BYTES": str(self.max_upload_bytes),
             "HULLAB_MAX_JSON_BYTES": str(self.max_json_bytes),
+            "HULLAB_JOB_LEASE_S": str(self.job_lease_s),
+            "HULLAB_VISIBILITY_TIMEOUT_S": str(self.visibility_timeout_s),
             "HULLAB_FRONTEND_DIR": str(self.frontend_dir),
             "HULLAB_SEED_DEMO_HULLS": str(self.seed_demo_hulls).lower(),
         }

@@ -38,7 +38,9 @@ def test_identical_params_reuse_the_stored_result(client, stored_hull_id):
     first = submit(client, hull_id=stored_hull_id)
     wait_for_job(client, first["job_id"])
     again = submit(client, hull_id=stored_hull_id)
-    assert again == {"job_id": first["job_id"], "status": "succeeded", "reused": True}
+    assert {k: again[k] for k in ("job_id", "status", "reused")} == \
+        {"job_id": first["job_id"], "status": "succeeded", "reused": True}
+    assert "warning" not in again  # a reused result waits for no worker
     other = submit(client, hull_id=stored_hull_id, tag="different")
     assert other["reused"] is False and other["job_id"] != first["job_id"]
 
@@ -118,3 +120,33 @@ def test_health_reports_database_and_worker(client, database):
     health = client.get("/api/v1/health").json()
     assert (health["status"], health["database"], health["worker"]) == ("ok", "ok", "ok")
     assert health["worker_last_seen"]
+
+
+def test_a_running_job_is_cancelled_and_a_finished_one_is_409(client):
+    """POST /jobs/{id}/cancel (issue 12): a running 10 s job ends failed with "cancelled on
+    request" at once and stores no result, even once its worker has stopped; cancelling again is
+    409; an unknown id is 404."""
+    import time
+
+    job_id = submit(client, steps=200, delay_s=0.05, tag="cancel-me")["job_id"]
+    deadline = time.monotonic() + 20
+    while client.get(f"/api/v1/jobs/{job_id}").json()["status"] != "running" and time.monotonic() < deadline:
+        time.sleep(0.05)
+    r = client.post(f"/api/v1/jobs/{job_id}/cancel")
+    assert r.status_code == 200, r.text
+    assert (r.json()["status"], r.json()["error"]) == ("failed", "cancelled on request")
+    time.sleep(2.5)  # the worker's lease notices at its next beat and drops the run
+    job = client.get(f"/api/v1/jobs/{job_id}").json()
+    assert (job["status"], job["result"]) == ("failed", None)
+    again = client.post(f"/api/v1/jobs/{job_id}/cancel")
+    assert again.status_code == 409 and "already failed" in again.json()["detail"]
+    assert client.post("/api/v1/jobs/no-such-job/cancel").status_code == 404
+    assert client.post(f"/api/v1/jobs/{'x' * 100}/cancel").status_code == 422
+
+
+def test_a_job_submitted_while_no_worker_is_alive_says_so(client):
+    """No worker heartbeat in the database (the in-thread test worker writes none): the job is
+    accepted (202) with worker "unavailable" and a warning that it waits in the queue."""
+    submitted = submit(client, tag="no-worker")
+    assert submitted["worker"] == "unavailable"
+    assert "no worker is running" in submitted["warning"]

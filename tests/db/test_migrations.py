@@ -12,7 +12,7 @@ from hullab.db.base import Base
 from hullab.db.models import Job, JobPart
 from hullab.db.session import MIGRATIONS_DIR, Database
 
-HEAD = "0005_hull_summary"
+HEAD = "0006_job_leases"
 
 
 def _schema(engine) -> dict:

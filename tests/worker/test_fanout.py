@@ -21,6 +21,7 @@ from hullab.db.hulls import add_hull
 from hullab.db.models import Job, JobPart
 from hullab.db.session import Database
 from hullab.jobs import service
+from hullab.jobs.lease import stale_after_s
 from hullab.jobs.queue import create_sender, enqueue_job
 from hullab.jobs.registry import KINDS, JobKind, register
 
@@ -194,10 +195,11 @@ def test_redelivered_parent_reenqueues_only_unfinished_parts(db, counted):
 
 def test_redelivered_last_part_finishes_a_combine_its_worker_died_in(db):
     """The task of the part that completed the set claims the combine in the same transaction;
-    if its worker dies during combine, that task comes back (late ack) and, once the claim's
-    lease has passed, must combine, while a redelivery of any other part must not. Simulated by making combine raise SystemExit once
-    (like a dying worker: nothing stored). Fails if the claim blocks its own redelivery (job
-    stuck "combining") or lets other parts combine too."""
+    if its worker dies during combine, that task comes back (late ack) and, once the part's
+    lease is stale (its run stopped beating), must combine, while a redelivery of any other part
+    must not. Simulated by making combine raise SystemExit once (like a dying worker: nothing
+    stored). Fails if the claim blocks its own redelivery (job stuck "combining") or lets other
+    parts combine too."""
     job_id = submit(db, n=30, parts=3)
     fan_out(db, job_id)
     service.execute_part(job_id, 0, db.sessionmaker)
@@ -220,8 +222,8 @@ def test_redelivered_last_part_finishes_a_combine_its_worker_died_in(db):
     assert service.execute_part(job_id, 0, db.sessionmaker) == "succeeded"  # not the claimant
     assert job_row(db, job_id).status == "running" and COMBINE_CALLS == []
     # A broker redelivers a dead worker's task only after it has gone (a lost connection, a
-    # visibility timeout): the claim is then older than the lease, as set here.
-    _age_part(db, job_id, 2, service.COMBINE_LEASE_S + 1)
+    # visibility timeout): its lease has then stopped beating, as set here.
+    _age_part(db, job_id, 2, stale_after_s() + 1)
     assert service.execute_part(job_id, 2, db.sessionmaker) == "succeeded"  # the claimant again
     job = job_row(db, job_id)
     assert job.status == "succeeded" and job.result["sum_squares"] == expected_sum(30)
@@ -236,7 +238,7 @@ def _age_part(db, job_id, index, seconds):
     with db.sessionmaker() as session:
         part = session.get(JobPart, (job_id, index))
         session.execute(update(JobPart).where(JobPart.job_id == job_id, JobPart.index == index)
-                        .values(finished_at=part.finished_at - timedelta(seconds=seconds)))
+                        .values(heartbeat_at=part.heartbeat_at - timedelta(seconds=seconds)))
         session.commit()
 
 
@@ -244,7 +246,8 @@ def test_duplicate_of_the_claiming_part_waits_for_the_live_combine(db, monkeypat
     """The session-2 race: a duplicate delivery of the last part arriving while its first delivery
     is still combining must not combine again. It waits (polling) until the first one has
     finished the job, then returns. Simulated by calling the duplicate from inside combine.
-    Fails if a redelivery inside the lease takes the claim (combine would run twice)."""
+    Fails if a redelivery takes the claim while the first run's lease is fresh (combine would
+    run twice)."""
     job_id = submit(db, n=40, parts=2)
     fan_out(db, job_id)
     service.execute_part(job_id, 0, db.sessionmaker)
@@ -304,7 +307,8 @@ def _race_all_parts_twice(database: Database, parts: int) -> None:
     with ThreadPoolExecutor(max_workers=8) as pool:
         statuses = list(pool.map(lambda i: service.execute_part(job_id, i, database.sessionmaker),
                                  [i for i in indices for _ in range(2)]))
-    assert statuses == ["succeeded"] * (2 * parts)
+    # a duplicate that finds the first delivery still running leaves the part to it
+    assert set(statuses) <= {"succeeded", "running"} and statuses.count("succeeded") >= parts
     job = job_row(database, job_id)
     assert job.status == "succeeded", job.error
     assert job.parts_done == parts and job.result["sum_squares"] == expected_sum(10 * parts)

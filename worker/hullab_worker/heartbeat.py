@@ -1,7 +1,8 @@
 """Worker liveness, written to the database (the SQLite broker has no remote control to ping).
 
 On ``worker_ready`` a daemon thread upserts this worker's row every few seconds; on
-``worker_shutdown`` the row is deleted. The API's health check reads the newest row.
+``worker_shutdown`` the row is deleted. The API's health check reads the newest row. Each beat
+also recovers what dead workers left running (:func:`hullab.jobs.recovery.recover`).
 """
 
 from __future__ import annotations
@@ -16,6 +17,8 @@ from celery import Celery, signals
 from hullab.db.base import utcnow
 from hullab.db.models import WorkerHeartbeat
 from hullab.db.session import database_for
+from hullab.jobs.queue import enqueue_job, enqueue_part
+from hullab.jobs.recovery import recover
 
 log = logging.getLogger(__name__)
 
@@ -52,6 +55,8 @@ def install(app: Celery) -> None:
         while not stop.is_set():
             try:
                 beat_once(database_url, name)
+                recover(database_for(database_url).sessionmaker, lambda job_id: enqueue_job(app, job_id),
+                        lambda job_id, index: enqueue_part(app, job_id, index))
             except Exception:  # a missed beat is not worth killing the worker for
                 log.warning("heartbeat failed", exc_info=True)
             stop.wait(HEARTBEAT_INTERVAL_S)

@@ -12,26 +12,17 @@ from kombu.transport.sqlalchemy import Channel
 
 from hullab.db.session import database_for
 from hullab.jobs import service
-from hullab.jobs.queue import RUN_JOB_TASK
+from hullab.jobs.queue import RUN_JOB_TASK, RUN_PART_TASK, enqueue_part
 
 log = logging.getLogger(__name__)
-
-#: Sent only by workers (a job's ``execute`` fans out), so the API's sender never needs it.
-RUN_PART_TASK = "hullab.run_part"
-
-
-def part_task_id(job_id: str, index: int) -> str:
-    return f"{job_id}:{index}"
 
 
 def run_job(task: Task, job_id: str) -> str:
     # The app's config names the job database, so one process can serve several apps (tests).
     database = database_for(task.app.conf["hullab_database_url"])
 
-    def enqueue_part(parent_id: str, index: int) -> None:
-        task.app.send_task(RUN_PART_TASK, args=[parent_id, index], task_id=part_task_id(parent_id, index))
-
-    return service.execute(job_id, database.sessionmaker, enqueue_part=enqueue_part)
+    return service.execute(job_id, database.sessionmaker,
+                           enqueue_part=lambda parent_id, index: enqueue_part(task.app, parent_id, index))
 
 
 def run_part(task: Task, job_id: str, index: int) -> str:

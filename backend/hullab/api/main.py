@@ -13,7 +13,7 @@ from fastapi.staticfiles import StaticFiles
 import hullab
 from hullab.config import Settings
 from hullab.services import jobs as job_service
-from hullab.services.runtime import job_sender, prepare_database, seed_demo_studies
+from hullab.services.runtime import job_sender, prepare_database, recover_orphans, seed_demo_studies
 
 from .body_guard import BodyGuard
 from .docs import install_docs, publish_result_models
@@ -47,6 +47,7 @@ def create_app(settings: Settings | None = None,
         app.state.celery_sender, enqueue = job_sender(settings)
 
     app.state.enqueue = enqueue
+    recover_orphans(app.state.database, enqueue, getattr(app.state, "celery_sender", None))
     if settings.seed_demo_hulls:  # after the demo hulls, once the jobs can be enqueued
         seed_demo_studies(app.state.database, enqueue)
     install_error_handlers(app)

@@ -70,6 +70,12 @@ class Job(Base):
     parts_total: Mapped[int | None]
     #: Parts that succeeded, each counted once (the job's progress is parts_done / parts_total).
     parts_done: Mapped[int] = mapped_column(default=0, server_default="0")
+    #: The lease of the run in progress (:mod:`hullab.jobs.lease`): a token only that run knows,
+    #: renewed every few seconds; a result is stored only under its own token.
+    claim: Mapped[str | None] = mapped_column(String(36))
+    heartbeat_at: Mapped[datetime | None]
+    #: Runs started, the first included; a job whose worker dies this often fails with a reason.
+    attempts: Mapped[int] = mapped_column(default=0, server_default="0")
 
 
 class JobPart(Base):
@@ -87,6 +93,9 @@ class JobPart(Base):
     error: Mapped[str | None] = mapped_column(Text)
     started_at: Mapped[datetime | None]
     finished_at: Mapped[datetime | None]
+    claim: Mapped[str | None] = mapped_column(String(36))
+    heartbeat_at: Mapped[datetime | None]
+    attempts: Mapped[int] = mapped_column(default=0, server_default="0")
 
 
 class WorkerHeartbeat(Base):

@@ -7,6 +7,7 @@ re-execution harmless.
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 from celery import Celery
@@ -14,6 +15,21 @@ from celery import Celery
 from hullab.config import Settings
 
 RUN_JOB_TASK = "hullab.run_job"
+#: One part of a fanned-out job; sent by workers (a job's fan-out) and by recovery.
+RUN_PART_TASK = "hullab.run_part"
+#: Seconds after which a broker hands a delivered but unacknowledged message out again (its
+#: worker died holding it); ``HULLAB_VISIBILITY_TIMEOUT_S``. A duplicate of a live run is
+#: harmless: the job's lease turns it away.
+VISIBILITY_ENV = "HULLAB_VISIBILITY_TIMEOUT_S"
+DEFAULT_VISIBILITY_TIMEOUT_S = 60.0
+
+
+def visibility_timeout_s() -> float:
+    try:
+        value = float(os.environ.get(VISIBILITY_ENV, DEFAULT_VISIBILITY_TIMEOUT_S))
+    except ValueError:
+        return DEFAULT_VISIBILITY_TIMEOUT_S
+    return value if value > 0 else DEFAULT_VISIBILITY_TIMEOUT_S
 SQLA_PREFIX = "sqla+"
 
 
@@ -34,7 +50,9 @@ def celery_config(settings: Settings) -> dict[str, Any]:
         # Same kombu transport, faster polling and SQLite tuned for two processes; an explicit
         # transport class needs the bare SQLAlchemy URL.
         config["broker_url"] = settings.broker_url[len(SQLA_PREFIX):]
-        config["broker_transport"] = "hullab.jobs.sqla_transport:Transport"
+        config["broker_transport"] = "hullab.jobs.sqla_transport:Transport"  # redelivers by itself
+    else:
+        config["broker_transport_options"] = {"visibility_timeout": settings.visibility_timeout_s}
     return config
 
 
@@ -49,3 +67,11 @@ def enqueue_job(app: Celery, job_id: str) -> str:
     """Publish the job; the Celery task id is the job id, so the row knows it before sending."""
     app.send_task(RUN_JOB_TASK, args=[job_id], task_id=job_id)
     return job_id
+
+
+def part_task_id(job_id: str, index: int) -> str:
+    return f"{job_id}:{index}"
+
+
+def enqueue_part(app: Celery, job_id: str, index: int) -> None:
+    app.send_task(RUN_PART_TASK, args=[job_id, index], task_id=part_task_id(job_id, index))

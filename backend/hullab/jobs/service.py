@@ -31,9 +31,10 @@ from hullab.db.base import utcnow
 from hullab.db.hulls import hull_from_record
 from hullab.contracts.base import MAX_ID
 from hullab.contracts.jsonsafe import sha256_hex, to_jsonable
-from hullab.db.models import HullRecord, Job, JobPart, JobStatus, PartStatus, as_utc
+from hullab.db.models import HullRecord, Job, JobPart, JobStatus, PartStatus
 from hullab.physics.hull.types import Hull
 
+from .lease import MAX_ATTEMPTS, Lease, Superseded, new_token, stale_before
 from .registry import JobKind, check_result, load_kinds
 from ..physics.errors import InputError
 
@@ -44,11 +45,8 @@ PROGRESS_MIN_INTERVAL_S = 0.2
 #: doubles as the claim on the combine (see :func:`_combining_message`).
 COMBINING_PREFIX = "combining "
 
-#: How long a combine claim is its first task's own [s]: a redelivery of the claiming part inside
-#: this lease is a duplicate delivery while the first still combines (it waits for that one to
-#: finish), after it the first task is taken to have died (its worker was killed) and the
-#: redelivery combines. Our kinds combine in seconds.
-COMBINE_LEASE_S = 120.0
+#: How often a redelivery of the part that claimed the combine checks whether the combining run
+#: is still alive (its part lease beats) or has finished the job.
 COMBINE_POLL_S = 0.25
 
 #: ``enqueue_part(job_id, index)`` publishes the task that runs one part (given by the worker).
@@ -181,9 +179,10 @@ def list_jobs(session: Session, kind: str | None = None, limit: int = 50) -> lis
 class DatabaseJobContext:
     """The :class:`~hullab.jobs.registry.JobContext` a worker gives a running job."""
 
-    def __init__(self, sessions: sessionmaker, job_id: str):
+    def __init__(self, sessions: sessionmaker, job_id: str, lease: Lease | None = None):
         self._sessions = sessions
         self._job_id = job_id
+        self._lease = lease
         self._hulls: dict[int, Hull] = {}
         self._last_write = -math.inf
 
@@ -197,14 +196,18 @@ class DatabaseJobContext:
         return self._hulls[hull_id]
 
     def progress(self, fraction: float, message: str = "") -> None:
-        """Record progress, at most every 0.2 s: polling clients need no more, SQLite likes less."""
+        """Record progress, at most every 0.2 s: polling clients need no more, SQLite likes less.
+        Raises :class:`~.lease.Superseded` once this run's lease is gone (requeued, cancelled)."""
+        if self._lease is not None:
+            self._lease.check()
         now = time.monotonic()
         if now - self._last_write < PROGRESS_MIN_INTERVAL_S or not math.isfinite(fraction):
             return
         self._last_write = now
         with self._sessions() as session:
+            fenced = [Job.claim == self._lease.token] if self._lease is not None else []
             session.execute(
-                update(Job).where(Job.id == self._job_id, Job.status == JobStatus.running.value)
+                update(Job).where(Job.id == self._job_id, Job.status == JobStatus.running.value, *fenced)
                 .values(progress=min(max(float(fraction), 0.0), 1.0), message=message)
             )
             session.commit()
@@ -222,14 +225,16 @@ class PartContext(DatabaseJobContext):
     parts run concurrently and the job's progress is the share of parts done."""
 
     def progress(self, fraction: float, message: str = "") -> None:
-        return None
+        if self._lease is not None:
+            self._lease.check()
 
 
 def execute(job_id: str, sessions: sessionmaker, enqueue_part: EnqueuePart | None = None) -> str:
     """Run job ``job_id`` and store its result or error; returns the final status.
 
-    A job already finished (a redelivered task) is left alone. A job found ``running`` is run
-    again: with late acknowledgement that means its previous worker died mid-job.
+    A job already finished (a redelivered task) is left alone, and so is one whose run is alive
+    (its lease beats: a duplicate delivery returns ``"running"``). A job found ``running`` with a
+    stale lease is run again: its previous worker died mid-job (:mod:`.lease`).
 
     With ``enqueue_part`` (the worker passes one) a kind with ``split`` fans out into parts and
     this returns ``"running"``; the job finishes when its last part does (:func:`execute_part`).
@@ -246,33 +251,71 @@ def execute(job_id: str, sessions: sessionmaker, enqueue_part: EnqueuePart | Non
         if job.status in (JobStatus.succeeded.value, JobStatus.failed.value):
             log.info("job %s already %s; not recomputing", job_id, job.status)
             return job.status
-        if job.parts_total is not None:
-            session.commit()
-            return _enqueue_unfinished_parts(sessions, job_id, enqueue_part)
-        job.status, job.started_at = JobStatus.running.value, utcnow()
-        job.progress, job.message, job.error = 0.0, "running", None
+        fanned_out = job.parts_total is not None
         session.commit()
-        kind_name, raw_params = job.kind, dict(job.params)
-
-    try:
-        kind = kinds.get(kind_name)
-        if kind is None:
-            raise LookupError(f"job kind {kind_name!r} is not registered in this worker")
-        params = kind.params_model.model_validate(raw_params)
-        context = DatabaseJobContext(sessions, job_id)
-        if kind.split is not None and enqueue_part is not None:
-            payloads = kind.split(params, context)
-            if not isinstance(payloads, list) or not all(isinstance(p, dict) for p in payloads):
-                raise TypeError(f"job kind {kind_name!r}: split must return a list of dicts")
-            if len(payloads) > 1:
-                return _fan_out(sessions, job_id, [to_jsonable(p) for p in payloads], enqueue_part)
-        result = _checked(kind, kind.run(params, context), f"job kind {kind_name!r} returned")
-    except Exception as exc:
-        log.exception("job %s (%s) failed", job_id, kind_name)
-        _finish(sessions, job_id, status=JobStatus.failed, error=describe_failure(exc))
+    if fanned_out:
+        return _enqueue_unfinished_parts(sessions, job_id, enqueue_part)
+    token = new_token()
+    claimed = _claim_job(sessions, job_id, token)
+    if claimed is None:
+        log.info("job %s is being run by a live worker; duplicate task ignored", job_id)
+        return JobStatus.running.value
+    kind_name, raw_params, attempts = claimed
+    if attempts > MAX_ATTEMPTS:
+        _finish(sessions, job_id, status=JobStatus.failed, claim=token, error=died_too_often(attempts - 1))
         return JobStatus.failed.value
-    _finish(sessions, job_id, status=JobStatus.succeeded, result=result)
+
+    with Lease(sessions, token, job_id) as lease:
+        try:
+            kind = kinds.get(kind_name)
+            if kind is None:
+                raise LookupError(f"job kind {kind_name!r} is not registered in this worker")
+            params = kind.params_model.model_validate(raw_params)
+            context = DatabaseJobContext(sessions, job_id, lease)
+            if kind.split is not None and enqueue_part is not None:
+                payloads = kind.split(params, context)
+                if not isinstance(payloads, list) or not all(isinstance(p, dict) for p in payloads):
+                    raise TypeError(f"job kind {kind_name!r}: split must return a list of dicts")
+                if len(payloads) > 1:
+                    return _fan_out(sessions, job_id, [to_jsonable(p) for p in payloads], enqueue_part, token)
+            result = _checked(kind, kind.run(params, context), f"job kind {kind_name!r} returned")
+        except Superseded:
+            log.warning("job %s: this run was superseded (requeued or cancelled); result dropped", job_id)
+            return "superseded"
+        except Exception as exc:
+            log.exception("job %s (%s) failed", job_id, kind_name)
+            _finish(sessions, job_id, status=JobStatus.failed, claim=token, error=describe_failure(exc))
+            return JobStatus.failed.value
+        _finish(sessions, job_id, status=JobStatus.succeeded, claim=token, result=result)
     return JobStatus.succeeded.value
+
+
+def died_too_often(runs: int) -> str:
+    """The reason a job (or part) is failed after its workers died in every run."""
+    return (f"the worker running it stopped during each of its {runs} runs (killed, out of memory "
+            "or shut down); not retried again")
+
+
+def _claimable(model, stale) -> object:
+    """Rows waiting to run, or left running by a run whose lease has not beaten since ``stale``."""
+    running = model.status == JobStatus.running.value
+    return (model.status == JobStatus.queued.value) | (
+        running & (model.heartbeat_at.is_(None) | (model.heartbeat_at < stale)))
+
+
+def _claim_job(sessions: sessionmaker, job_id: str, token: str) -> tuple[str, dict, int] | None:
+    """Take the job for this run (kind, params, runs so far), or None if a live run holds it."""
+    now = utcnow()
+    with sessions() as session:
+        row = session.execute(
+            update(Job).where(Job.id == job_id, Job.parts_total.is_(None), _claimable(Job, stale_before()))
+            .values(status=JobStatus.running.value, claim=token, heartbeat_at=now, started_at=now,
+                    attempts=Job.attempts + 1, progress=0.0, message="running", error=None)
+            .returning(Job.kind, Job.params, Job.attempts)
+            .execution_options(synchronize_session=False)
+        ).one_or_none()
+        session.commit()
+    return None if row is None else (row.kind, dict(row.params), row.attempts)
 
 
 def _checked(kind: JobKind, result: object, what: str) -> dict:
@@ -297,13 +340,14 @@ def _combining_message(total: int, index: int) -> str:
     return f"{COMBINING_PREFIX}{total} part results (part {index + 1} finished last)"
 
 
-def _fan_out(sessions: sessionmaker, job_id: str, payloads: list[dict], enqueue_part: EnqueuePart) -> str:
+def _fan_out(sessions: sessionmaker, job_id: str, payloads: list[dict], enqueue_part: EnqueuePart,
+             token: str) -> str:
     """Store the parts and ``parts_total`` in one transaction, then enqueue one task per part."""
     total = len(payloads)
     with sessions() as session:
         claimed = session.execute(
             update(Job).where(Job.id == job_id, Job.status == JobStatus.running.value,
-                              Job.parts_total.is_(None))
+                              Job.parts_total.is_(None), Job.claim == token)
             .values(parts_total=total, parts_done=0, progress=0.0, message=_parts_message(0, total))
             .execution_options(synchronize_session=False)
         ).rowcount
@@ -359,68 +403,117 @@ def _enqueue_unfinished_parts(sessions: sessionmaker, job_id: str, enqueue_part:
 def execute_part(job_id: str, index: int, sessions: sessionmaker) -> str:
     """Compute part ``index`` of job ``job_id``; the part that completes the job combines.
 
-    Idempotent: a part already succeeded is neither recomputed nor counted again. A part of a job
-    that has failed (another part failed) is skipped without computing. A failing part fails the
-    job with the part named in the error. Returns the part's status (or ``"missing"``).
+    Idempotent: a part already succeeded is neither recomputed nor counted again, and a part a
+    live run holds (its lease beats) is left to it (``"running"``). A part of a job that has
+    failed (another part failed, or it was cancelled) is skipped without computing. A failing
+    part fails the job with the part named in the error. Returns the part's status (or
+    ``"missing"``).
     """
     kinds = load_kinds()
     with sessions() as session:
         job = session.execute(
-            select(Job.status, Job.kind, Job.params, Job.parts_total, Job.parts_done, Job.message)
+            select(Job.status, Job.kind, Job.params, Job.parts_total)
             .where(Job.id == job_id)).one_or_none()
         part = session.execute(
-            select(JobPart.status, JobPart.payload).where(JobPart.job_id == job_id, JobPart.index == index)
+            select(JobPart.status).where(JobPart.job_id == job_id, JobPart.index == index)
         ).one_or_none()
-        if job is None or part is None:
-            session.commit()
-            log.warning("part %s of job %s not found; ignoring task", index, job_id)
-            return "missing"
-        total = job.parts_total
-        if part.status == PartStatus.succeeded.value:
-            session.commit()
-            # A redelivered part. If its first run held the combine claim and died, combine now.
-            if _take_over_combine(sessions, job_id, total, index):
-                _combine(sessions, job_id, kinds, job.kind, job.params, total)
-            return PartStatus.succeeded.value
-        if job.status != JobStatus.running.value:
-            session.execute(
-                update(JobPart).where(JobPart.job_id == job_id, JobPart.index == index,
-                                      JobPart.status.in_([PartStatus.queued.value, PartStatus.running.value]))
-                .values(status=PartStatus.skipped.value, finished_at=utcnow())
-                .execution_options(synchronize_session=False))
-            session.commit()
-            return PartStatus.skipped.value
+        session.commit()
+    if job is None or part is None:
+        log.warning("part %s of job %s not found; ignoring task", index, job_id)
+        return "missing"
+    total, kind_name, raw_params = job.parts_total, job.kind, dict(job.params)
+    if part.status == PartStatus.succeeded.value:
+        # A redelivered part. If its first run held the combine claim and died, combine now.
+        token = _take_over_combine(sessions, job_id, total, index)
+        if token is not None:
+            with Lease(sessions, token, job_id, index):
+                _combine(sessions, job_id, kinds, kind_name, raw_params, total)
+        return PartStatus.succeeded.value
+    if job.status != JobStatus.running.value:
+        _skip_part(sessions, job_id, index)
+        return PartStatus.skipped.value
+    token = new_token()
+    attempts = _claim_part(sessions, job_id, index, token)
+    if attempts is None:
+        return _status_of_part(sessions, job_id, index)
+    if attempts > MAX_ATTEMPTS:
+        return _fail_part(sessions, job_id, index, total, died_too_often(attempts - 1), token)
+
+    with Lease(sessions, token, job_id, index) as lease:
+        try:
+            kind = kinds.get(kind_name)
+            if kind is None or kind.run_part is None:
+                raise LookupError(f"job kind {kind_name!r} with parts is not registered in this worker")
+            payload = _part_payload(sessions, job_id, index)
+            result = kind.run_part(kind.params_model.model_validate(raw_params), payload,
+                                   PartContext(sessions, job_id, lease))
+            if not isinstance(result, dict):
+                raise TypeError(f"job kind {kind_name!r}: run_part returned {type(result).__name__}, not dict")
+            result = to_jsonable(result)
+        except Superseded:
+            log.warning("part %d of job %s: this run was superseded; result dropped", index, job_id)
+            return "superseded"
+        except Exception as exc:
+            log.exception("part %d of job %s (%s) failed", index, job_id, kind_name)
+            return _fail_part(sessions, job_id, index, total, describe_failure(exc), token)
+        if _count_part(sessions, job_id, index, total, token, result):
+            _combine(sessions, job_id, kinds, kind_name, raw_params, total)  # the lease beats on
+    return PartStatus.succeeded.value
+
+
+def _part_payload(sessions: sessionmaker, job_id: str, index: int) -> dict:
+    with sessions() as session:
+        payload = session.scalar(select(JobPart.payload).where(JobPart.job_id == job_id, JobPart.index == index))
+        session.commit()
+    return dict(payload)
+
+
+def _status_of_part(sessions: sessionmaker, job_id: str, index: int) -> str:
+    with sessions() as session:
+        status = session.scalar(select(JobPart.status).where(JobPart.job_id == job_id, JobPart.index == index))
+        session.commit()
+    return status or "missing"
+
+
+def _skip_part(sessions: sessionmaker, job_id: str, index: int) -> None:
+    with sessions() as session:
         session.execute(
             update(JobPart).where(JobPart.job_id == job_id, JobPart.index == index,
-                                  JobPart.status != PartStatus.succeeded.value)
-            .values(status=PartStatus.running.value, started_at=utcnow(), error=None)
+                                  JobPart.status.in_([PartStatus.queued.value, PartStatus.running.value]))
+            .values(status=PartStatus.skipped.value, finished_at=utcnow(), claim=None)
             .execution_options(synchronize_session=False))
         session.commit()
-        kind_name, raw_params, payload = job.kind, dict(job.params), dict(part.payload)
 
-    try:
-        kind = kinds.get(kind_name)
-        if kind is None or kind.run_part is None:
-            raise LookupError(f"job kind {kind_name!r} with parts is not registered in this worker")
-        result = kind.run_part(kind.params_model.model_validate(raw_params), payload,
-                               PartContext(sessions, job_id))
-        if not isinstance(result, dict):
-            raise TypeError(f"job kind {kind_name!r}: run_part returned {type(result).__name__}, not dict")
-        result = to_jsonable(result)
-    except Exception as exc:
-        log.exception("part %d of job %s (%s) failed", index, job_id, kind_name)
-        return _fail_part(sessions, job_id, index, total, describe_failure(exc))
 
+def _claim_part(sessions: sessionmaker, job_id: str, index: int, token: str) -> int | None:
+    """Take the part for this run (its runs so far), or None if it is not waiting to run."""
+    now = utcnow()
+    with sessions() as session:
+        attempts = session.execute(
+            update(JobPart).where(JobPart.job_id == job_id, JobPart.index == index,
+                                  _claimable(JobPart, stale_before()))
+            .values(status=PartStatus.running.value, claim=token, heartbeat_at=now, started_at=now,
+                    attempts=JobPart.attempts + 1, error=None)
+            .returning(JobPart.attempts)
+            .execution_options(synchronize_session=False)
+        ).scalar_one_or_none()
+        session.commit()
+    return attempts
+
+
+def _count_part(sessions: sessionmaker, job_id: str, index: int, total: int, token: str, result: dict) -> bool:
+    """Store the part's result under its own claim and count it once; True if this run must
+    combine (it completed the set and won the combine claim)."""
     with sessions() as session:
         counted = session.execute(
             update(JobPart).where(JobPart.job_id == job_id, JobPart.index == index,
-                                  JobPart.status != PartStatus.succeeded.value)
+                                  JobPart.status == PartStatus.running.value, JobPart.claim == token)
             .values(status=PartStatus.succeeded.value, result=result, error=None, finished_at=utcnow())
             .execution_options(synchronize_session=False)
         ).rowcount
-        if counted != 1:  # a duplicate delivery of this part got there first
+        if counted != 1:  # this run was given up on (requeued, or the job cancelled) meanwhile
             session.commit()
-            return PartStatus.succeeded.value
+            return False
         done, status = session.execute(
             update(Job).where(Job.id == job_id).values(parts_done=Job.parts_done + 1)
             .returning(Job.parts_done, Job.status)
@@ -436,30 +529,31 @@ def execute_part(job_id: str, index: int, sessions: sessionmaker) -> str:
                     .values(progress=done / total, message=_parts_message(done, total))
                     .execution_options(synchronize_session=False))
         session.commit()
-    if claimed:
-        _combine(sessions, job_id, kinds, kind_name, raw_params, total)
-    return PartStatus.succeeded.value
+    return claimed
 
 
-def _take_over_combine(sessions: sessionmaker, job_id: str, total: int, index: int) -> bool:
-    """For a redelivered, already succeeded part: True if its task must combine. Its claim is
-    taken over only once the lease since the part finished (= the claim) has passed; until then
-    the first task may still be combining, so this one waits for the job to finish instead."""
+def _take_over_combine(sessions: sessionmaker, job_id: str, total: int, index: int) -> str | None:
+    """For a redelivered, already succeeded part: a fresh token if its task must combine, else
+    None. Part ``index`` claimed the combine; its run keeps the part's lease beating while it
+    combines, so the claim is taken over only once that lease is stale (the run died). Until
+    then this duplicate waits for the job to finish instead."""
     while True:
         with sessions() as session:
             status, message = session.execute(select(Job.status, Job.message).where(Job.id == job_id)).one()
-            finished = session.scalar(select(JobPart.finished_at).where(JobPart.job_id == job_id,
-                                                                         JobPart.index == index))
             if status != JobStatus.running.value or message != _combining_message(total, index):
                 session.commit()
-                return False
-            age = (utcnow() - as_utc(finished)).total_seconds() if finished is not None else math.inf
-            if age >= COMBINE_LEASE_S:
-                claimed = _claim_combine(session, job_id, total, index)
-                session.commit()
-                return claimed
+                return None
+            token = new_token()
+            taken = session.execute(
+                update(JobPart).where(JobPart.job_id == job_id, JobPart.index == index,
+                                      JobPart.heartbeat_at.is_(None) | (JobPart.heartbeat_at < stale_before()))
+                .values(claim=token, heartbeat_at=utcnow())
+                .execution_options(synchronize_session=False)).rowcount
             session.commit()
-        time.sleep(min(COMBINE_POLL_S, COMBINE_LEASE_S - age))
+            if taken == 1:
+                log.warning("job %s: the run combining its parts died; combining again", job_id)
+                return token
+        time.sleep(COMBINE_POLL_S)
 
 
 def _claim_combine(session: Session, job_id: str, total: int, index: int) -> bool:
@@ -498,12 +592,12 @@ def _combine(sessions: sessionmaker, job_id: str, kinds: dict[str, JobKind], kin
     _finish(sessions, job_id, status=JobStatus.succeeded, result=result, only_if_running=True)
 
 
-def _fail_part(sessions: sessionmaker, job_id: str, index: int, total: int, error: str) -> str:
-    """Mark the part failed and fail the job naming it, unless a duplicate run already succeeded."""
+def _fail_part(sessions: sessionmaker, job_id: str, index: int, total: int, error: str, token: str) -> str:
+    """Mark the part failed and fail the job naming it, if this run still holds the part."""
     with sessions() as session:
         failed = session.execute(
             update(JobPart).where(JobPart.job_id == job_id, JobPart.index == index,
-                                  JobPart.status != PartStatus.succeeded.value)
+                                  JobPart.status == PartStatus.running.value, JobPart.claim == token)
             .values(status=PartStatus.failed.value, error=error, finished_at=utcnow())
             .execution_options(synchronize_session=False)
         ).rowcount
@@ -514,15 +608,18 @@ def _fail_part(sessions: sessionmaker, job_id: str, index: int, total: int, erro
                         message="failed", finished_at=utcnow())
                 .execution_options(synchronize_session=False))
         session.commit()
-    return PartStatus.failed.value if failed == 1 else PartStatus.succeeded.value
+    return PartStatus.failed.value if failed == 1 else "superseded"
 
 
-def _finish(sessions: sessionmaker, job_id: str, *, status: JobStatus,
-            result: dict | None = None, error: str | None = None, only_if_running: bool = False) -> None:
+def _finish(sessions: sessionmaker, job_id: str, *, status: JobStatus, result: dict | None = None,
+            error: str | None = None, only_if_running: bool = False, claim: str | None = None) -> None:
+    """Store the outcome. With ``claim``, only while that run still holds the job's lease."""
     succeeded = status is JobStatus.succeeded
     where = [Job.id == job_id]
     if only_if_running:  # fan-out: never overwrite a job another part task already finished
         where.append(Job.status == JobStatus.running.value)
+    if claim is not None:
+        where.extend([Job.status == JobStatus.running.value, Job.claim == claim])
     with sessions() as session:
         session.execute(update(Job).where(*where).values(
             status=status.value, result=result, error=error, finished_at=utcnow(),

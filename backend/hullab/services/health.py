@@ -17,6 +17,16 @@ log = logging.getLogger(__name__)
 WORKER_STALE_AFTER = timedelta(seconds=15)
 
 
+def worker_alive(database: Database) -> bool:
+    """Has a worker beaten within the last 15 s? (False when the database does not answer.)"""
+    try:
+        with database.session() as session:
+            last_beat = as_utc(session.scalar(select(func.max(WorkerHeartbeat.last_seen))))
+    except Exception:
+        return False
+    return last_beat is not None and utcnow() - last_beat < WORKER_STALE_AFTER
+
+
 def status(database: Database) -> dict:
     """``status`` ``ok`` when the database answers and a worker beat within the last 15 s, else
     ``degraded``; each part's state and the last beat."""

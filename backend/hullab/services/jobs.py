@@ -8,7 +8,7 @@ from typing import Any, Callable
 from sqlalchemy.orm import Session
 
 from hullab.db.models import Job, JobStatus, as_utc
-from hullab.jobs import service
+from hullab.jobs import recovery, service
 from hullab.jobs.registry import load_kinds, result_to_csv
 
 from .errors import ServiceError
@@ -43,10 +43,31 @@ def succeeded(session: Session, job_id: str) -> Job:
     return job
 
 
-def submit(session: Session, kind: str, params: dict, enqueue: Callable[[str], object]) -> dict:
-    """Queue a job, or return the stored identical one (``reused``: true) without recomputing."""
+NO_WORKER = ("no worker is running: the job waits in the queue and starts when a worker does "
+             "(GET /api/v1/health says when one is alive)")
+
+
+def submit(session: Session, kind: str, params: dict, enqueue: Callable[[str], object],
+           worker_alive: bool = True) -> dict:
+    """Queue a job, or return the stored identical one (``reused``: true) without recomputing.
+    While no worker is alive the job is still accepted (202), with ``warning`` saying so."""
     submission = service.submit(session, kind, params, enqueue)
-    return {"job_id": submission.job.id, "status": submission.job.status, "reused": submission.reused}
+    out = {"job_id": submission.job.id, "status": submission.job.status, "reused": submission.reused,
+           "worker": "ok" if worker_alive else "unavailable"}
+    if not worker_alive and submission.job.status == JobStatus.queued.value:
+        out["warning"] = NO_WORKER
+    return out
+
+
+def cancel(session: Session, job_id: str) -> dict:
+    """Cancel a queued or running job (it ends ``failed``, error "cancelled on request"); 409 if
+    it had already finished."""
+    job = get(session, job_id)
+    if not recovery.cancel(session, job_id):
+        raise ServiceError(409, f"job {job_id} already {job.status}; only a queued or running job can be cancelled",
+                           title="Job already finished")
+    session.expire_all()
+    return view(get(session, job_id), with_result=False)
 
 
 def list_recent(session: Session, kind: str | None, limit: int) -> dict:

@@ -12,7 +12,7 @@ from hullab.db.session import Database
 
 from . import demo_studies
 
-__all__ = ["Database", "prepare_database", "seed_demo_studies", "job_sender"]
+__all__ = ["Database", "prepare_database", "seed_demo_studies", "job_sender", "recover_orphans"]
 
 log = logging.getLogger(__name__)
 
@@ -37,6 +37,25 @@ def seed_demo_studies(database: Database, enqueue: Callable[[str], object]) -> N
         seeded = demo_studies.seed_demo_studies_once(session, enqueue)
     if seeded:
         log.info("seeded %d demo studies", seeded)
+
+
+def recover_orphans(database: Database, enqueue: Callable[[str], object], sender: object | None) -> None:
+    """At start: requeue (or fail with a reason) what a dead worker or a stopped server left
+    running; workers do the same with every heartbeat."""
+    from hullab.jobs.queue import enqueue_part
+    from hullab.jobs.recovery import recover
+
+    def send_part(job_id: str, index: int) -> None:
+        if sender is not None:
+            enqueue_part(sender, job_id, index)
+
+    try:
+        counts = recover(database.sessionmaker, enqueue, send_part)
+    except Exception:  # never keep the API from starting over this
+        log.exception("recovering orphaned jobs failed")
+        return
+    if any(counts.values()):
+        log.warning("recovered orphaned work at start: %s", counts)
 
 
 def job_sender(settings: Settings) -> tuple[object, Callable[[str], object]]:

@@ -1,0 +1,128 @@
+"""Workers killed with SIGKILL at random moments, on the embedded stack (SQLite job table and
+broker) and on the deployment stack (PostgreSQL and Redis): every job still ends ``succeeded``
+or ``failed`` with a reason, within a bounded time, with its result stored once.
+
+Reference: issue 12, "Jobs survive faults" (a fanned-out job left at "39 of 40 parts done" for
+ever after SIGKILL). Exactness: ``sleep_test`` returns squares 0, 1, 4, ...; ``test_sum_squares``
+returns (n - 1) n (2n - 1) / 6 from its parts, each counted once (parts_done == parts_total).
+The kill times come from a seeded generator, so a failure can be replayed.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import signal
+import subprocess
+import time
+
+import pytest
+
+from hullab.cli import worker_command
+from hullab.config import Settings
+from hullab.db.models import Job
+from hullab.db.session import Database
+from hullab.jobs import service
+from hullab.jobs.queue import create_sender, enqueue_job
+from tests.conftest import REPO_ROOT
+from tests.fanout_kind_for_tests import expected_sum
+from tests.api.test_postgres_redis import postgres_url, redis_url  # noqa: F401  (fixtures)
+
+pytestmark = pytest.mark.worker
+
+APP = "tests.fault_worker_app_for_tests"
+LEASE_S, VISIBILITY_S = 5.0, 8.0
+FINISH_WITHIN_S = 240.0
+
+
+@pytest.fixture(params=["embedded", "postgres+redis"])
+def stack(request, tmp_path):
+    fast = {"job_lease_s": LEASE_S, "visibility_timeout_s": VISIBILITY_S, "seed_demo_hulls": False}
+    if request.param == "embedded":
+        settings = Settings(data_dir=tmp_path / "data", **fast)
+        settings.ensure_data_dir()
+    else:
+        settings = Settings(data_dir=tmp_path / "data", database_url=request.getfixturevalue("postgres_url"),
+                            broker_url=request.getfixturevalue("redis_url"), **fast)
+    database = Database(settings.database_url)
+    database.init_schema()
+    yield settings, database
+    database.dispose()
+
+
+def _start_worker(settings: Settings, log_path) -> subprocess.Popen:
+    command = worker_command(2)  # prefork: pool children and a prefetched message are in play
+    command[command.index("-A") + 1] = APP
+    env = {**os.environ, **settings.as_env(),
+           "PYTHONPATH": os.pathsep.join(p for p in [str(REPO_ROOT), os.environ.get("PYTHONPATH", "")] if p)}
+    with open(log_path, "ab") as log:
+        return subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, cwd=REPO_ROOT,
+                                start_new_session=True)
+
+
+def _kill(process: subprocess.Popen) -> None:
+    try:
+        os.killpg(process.pid, signal.SIGKILL)  # the main process and its pool children at once
+    except ProcessLookupError:
+        pass
+    process.wait(timeout=30)
+
+
+def test_every_job_ends_after_random_sigkills(stack, tmp_path):
+    settings, database = stack
+    rng = random.Random(20261223)
+    sender = create_sender(settings)
+    jobs: dict[str, dict] = {}
+    with database.session() as session:
+        for i in range(6):
+            params = {"steps": 10, "delay_s": 0.15, "tag": f"fault-{i}"}
+            jobs[service.submit(session, "sleep_test", params, lambda j: enqueue_job(sender, j)).job.id] = params
+        for i in range(2):
+            params = {"n": 3000 + i, "parts": 6, "delay_s": 0.4, "tag": f"fault-fan-{i}"}
+            jobs[service.submit(session, "test_sum_squares", params, lambda j: enqueue_job(sender, j)).job.id] = params
+
+    log_path = tmp_path / "workers.log"
+    worker = _start_worker(settings, log_path)
+    kills = 0
+    try:
+        for _ in range(3):
+            time.sleep(rng.uniform(1.0, 4.0))
+            _kill(worker)
+            kills += 1
+            worker = _start_worker(settings, log_path)
+        deadline = time.monotonic() + FINISH_WITHIN_S
+        while True:
+            with database.session() as session:
+                rows = {j.id: j for j in session.query(Job).filter(Job.id.in_(list(jobs)))}
+                session.expunge_all()
+            if all(r.status in ("succeeded", "failed") for r in rows.values()):
+                break
+            if time.monotonic() > deadline:
+                stuck = {j: (r.status, r.message) for j, r in rows.items() if r.status not in ("succeeded", "failed")}
+                raise AssertionError(f"not finished within {FINISH_WITHIN_S} s: {stuck}\n"
+                                     f"{log_path.read_text()[-4000:]}")
+            time.sleep(0.5)
+    finally:
+        worker.terminate()
+        try:
+            worker.wait(30)
+        except subprocess.TimeoutExpired:
+            _kill(worker)
+        sender.close()
+
+    assert kills == 3
+    succeeded = 0
+    for job_id, params in jobs.items():
+        job = rows[job_id]
+        if job.status == "failed":
+            assert "stopped during each" in (job.error or ""), (job_id, job.error)
+            continue
+        succeeded += 1
+        if job.kind == "sleep_test":
+            assert job.result["square"] == [float(k * k) for k in range(params["steps"])]
+        else:
+            assert (job.parts_done, job.parts_total) == (6, 6), job_id
+            assert job.result["sum_squares"] == expected_sum(params["n"])
+    assert succeeded >= 6, {j: (r.status, r.error) for j, r in rows.items()}
+    assert "requeued" in log_path.read_text() or any(r.attempts > 1 for r in rows.values()), \
+        "no job was interrupted: the kills did not test recovery"
