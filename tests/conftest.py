@@ -7,6 +7,7 @@ progress rows. ``task_always_eager`` is never used.
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Iterator
 
@@ -26,6 +27,10 @@ from hullab_worker.celery_app import create_worker_app
 from tests import jobkinds_for_tests  # noqa: F401  (registers the "sleep_test" kind)
 
 TEST_UPLOAD_LIMIT = 64 * 1024
+
+# Starlette's TestClient sends "Host: testserver"; the product answers only to the names it is
+# configured with (DNS-rebinding guard), so the in-process tests add that one.
+os.environ.setdefault("HULLAB_ALLOWED_HOSTS", "localhost,127.0.0.1,::1,testserver")
 
 
 def box_hull(name: str = "box", length: float = 10.0, half_breadth: float = 1.0,

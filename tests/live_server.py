@@ -32,7 +32,8 @@ def get_json(url: str, timeout: float = 3.0):
 class Server:
     """`hullab serve` in a subprocess on a free port with its own data directory."""
 
-    def __init__(self, data_dir: Path, log_path: Path):
+    def __init__(self, data_dir: Path, log_path: Path, env: dict[str, str] | None = None):
+        self.extra_env = dict(env or {})
         self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         self.data_dir = data_dir
@@ -44,6 +45,7 @@ class Server:
         # Our own data dir only: settings from the caller's environment must not leak in.
         env = {k: v for k, v in os.environ.items() if not k.startswith("HULLAB_")}
         env["PYTHONUNBUFFERED"] = "1"
+        env.update(self.extra_env)
         self._log = open(self.log_path, "wb")
         self.process = subprocess.Popen(
             [sys.executable, "-m", "hullab.cli", "serve", "--host", "127.0.0.1",
@@ -56,7 +58,7 @@ class Server:
             if self.process.poll() is not None:
                 raise RuntimeError(f"`hullab serve` exited with {self.process.returncode}:\n{self.log_tail()}")
             try:
-                last = get_json(f"{self.url}/api/v1/health")
+                last = get_json(f"{self.url}/api/v1/health")  # public also when auth is required
                 # "ok" once the worker has reported in: jobs can then run.
                 if last.get("status") == "ok":
                     return

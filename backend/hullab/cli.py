@@ -27,6 +27,9 @@ WORKER_STOP_TIMEOUT_S = 15.0
 def _settings(args: argparse.Namespace) -> Settings:
     overrides = {"data_dir": Path(args.data_dir)} if getattr(args, "data_dir", None) else {}
     settings = Settings(**overrides)
+    host = getattr(args, "host", None)
+    if host and host not in ("0.0.0.0", "::") and host.lower() not in settings.host_names:
+        settings.allowed_hosts = f"{settings.allowed_hosts},{host}"  # the address it binds answers
     # Children (the worker) and anything else started from here read the same settings.
     os.environ.update(settings.as_env())
     return settings
@@ -171,6 +174,28 @@ def worker(args: argparse.Namespace) -> int:
     _settings(args)
     command = worker_command(args.concurrency)
     os.execv(command[0], command)  # the worker becomes this process: signals reach Celery directly
+
+
+def token_create(args: argparse.Namespace) -> int:
+    """Print a new bearer token for ``--workspace`` (only its hash is stored: keep it now)."""
+    from hullab.services import access
+    from hullab.services.runtime import prepare_database
+
+    settings = _settings(args)
+    settings.seed_demo_hulls = False  # a token needs no demo data (the API seeds it at start)
+    database = prepare_database(settings)
+    try:
+        with database.session() as session:
+            token = access.create_token(session, args.workspace)
+    except ValueError as exc:
+        print(f"hullab token create: error: {exc}", file=sys.stderr)
+        return 2
+    finally:
+        database.dispose()
+    print(f"workspace {args.workspace.strip()!r}: send it as 'Authorization: Bearer <token>'; "
+          "it is shown only once", file=sys.stderr)
+    print(token, flush=True)
+    return 0
 
 
 def db_upgrade(args: argparse.Namespace) -> int:
@@ -331,6 +356,14 @@ def build_parser() -> argparse.ArgumentParser:
     upgrade_parser = db_commands.add_parser("upgrade", help="alembic upgrade head")
     add_common(upgrade_parser, http=False)
     upgrade_parser.set_defaults(func=db_upgrade)
+
+    token_parser = commands.add_parser("token", help="API tokens of workspaces (access control)")
+    token_commands = token_parser.add_subparsers(dest="token_command", required=True)
+    create_parser = token_commands.add_parser(
+        "create", help="a new token for a workspace (created if new); the token is the last line printed")
+    add_common(create_parser, http=False)
+    create_parser.add_argument("--workspace", required=True, help="workspace name")
+    create_parser.set_defaults(func=token_create)
 
     from hullab.workbench.catalog import KINDS
 

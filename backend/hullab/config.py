@@ -31,6 +31,14 @@ class Settings(BaseSettings):
     job_lease_s: float = 20.0
     #: Seconds after which the broker hands out again a message taken but never acknowledged.
     visibility_timeout_s: float = 60.0
+    #: Every API request needs ``Authorization: Bearer <token>`` (hullab token create); the
+    #: compose default. Off: the embedded single-user mode, open on loopback.
+    require_auth: bool = False
+    #: Host names the server answers to (comma-separated; ``*`` for any): a guard against DNS
+    #: rebinding. The address ``hullab serve --host`` binds is added to them.
+    allowed_hosts: str = "localhost,127.0.0.1,::1"
+    #: Origins (``https://app.example``) allowed to call the API from a browser; none by default.
+    cors_origins: str = ""
     frontend_dir: Path = DEFAULT_FRONTEND_DIR
     seed_demo_hulls: bool = True
 
@@ -43,6 +51,14 @@ class Settings(BaseSettings):
         if not self.broker_url:
             self.broker_url = f"sqla+sqlite:///{self.data_dir / 'broker.sqlite'}"
         return self
+
+    @property
+    def host_names(self) -> frozenset[str]:
+        return frozenset(h.strip().lower().strip("[]") for h in self.allowed_hosts.split(",") if h.strip())
+
+    @property
+    def cors_origin_list(self) -> list[str]:
+        return [o.strip().rstrip("/") for o in self.cors_origins.split(",") if o.strip()]
 
     def ensure_data_dir(self) -> None:
         self.data_dir.mkdir(parents=True, exist_ok=True)
@@ -57,6 +73,9 @@ class Settings(BaseSettings):
             "HULLAB_MAX_JSON_BYTES": str(self.max_json_bytes),
             "HULLAB_JOB_LEASE_S": str(self.job_lease_s),
             "HULLAB_VISIBILITY_TIMEOUT_S": str(self.visibility_timeout_s),
+            "HULLAB_REQUIRE_AUTH": str(self.require_auth).lower(),
+            "HULLAB_ALLOWED_HOSTS": self.allowed_hosts,
+            "HULLAB_CORS_ORIGINS": self.cors_origins,
             "HULLAB_FRONTEND_DIR": str(self.frontend_dir),
             "HULLAB_SEED_DEMO_HULLS": str(self.seed_demo_hulls).lower(),
         }

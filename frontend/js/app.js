@@ -10,6 +10,7 @@
 //   #/studies/{id}[/{index}]     a study: measured vs model, residual, regimes, diagnosis, iterations
 
 import { api } from "./core/api.js";
+import { installAuthenticatedDownloads } from "./core/auth.js";
 import { h, clear } from "./core/ui.js";
 import * as hulls from "./views/hulls.js";
 import * as hullDetail from "./views/hull_detail.js";
@@ -119,6 +120,7 @@ async function checkHealth() {
   }
 }
 
+installAuthenticatedDownloads();
 window.addEventListener("hashchange", route);
 route();
 checkHealth();

@@ -106,7 +106,8 @@ def test_generators_lists_every_kind_with_parameter_specs(client):
 
 
 def test_demo_hulls_are_seeded_once(tmp_path):
-    """First start seeds the library's demo hulls; after deleting them a restart does not."""
+    """First start seeds the library's demo hulls; they are read-only (DELETE is 403, issue 12:
+    a fuzz run deleted them); a restart does not seed them a second time."""
     from fastapi.testclient import TestClient
 
     from hullab.api.main import create_app
@@ -117,9 +118,10 @@ def test_demo_hulls_are_seeded_once(tmp_path):
     hulls = client.get("/api/v1/hulls").json()["hulls"]
     assert hulls and all(h["source"] == "library:demo" for h in hulls)
     for hull in hulls:
-        client.delete(f"/api/v1/hulls/{hull['id']}")
+        r = client.delete(f"/api/v1/hulls/{hull['id']}")
+        assert r.status_code == 403 and "read-only" in r.json()["detail"]
     client = TestClient(create_app(settings, enqueue=lambda job_id: None))
-    assert client.get("/api/v1/hulls").json()["hulls"] == []
+    assert client.get("/api/v1/hulls").json()["hulls"] == hulls
 
 
 def test_frontend_and_plotly_are_served(client):

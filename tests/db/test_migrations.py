@@ -12,7 +12,7 @@ from hullab.db.base import Base
 from hullab.db.models import Job, JobPart
 from hullab.db.session import MIGRATIONS_DIR, Database
 
-HEAD = "0006_job_leases"
+HEAD = "0007_workspaces"
 
 
 def _schema(engine) -> dict:

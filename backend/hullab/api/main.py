@@ -6,6 +6,7 @@ import importlib.resources
 from collections.abc import Callable
 
 from fastapi import APIRouter, FastAPI
+from fastapi.middleware.cors import CORSMiddleware
 from fastapi.middleware.gzip import GZipMiddleware
 from fastapi.responses import FileResponse
 from fastapi.staticfiles import StaticFiles
@@ -15,6 +16,7 @@ from hullab.config import Settings
 from hullab.services import jobs as job_service
 from hullab.services.runtime import job_sender, prepare_database, recover_orphans, seed_demo_studies
 
+from .access_guard import AccessGuard
 from .body_guard import BodyGuard
 from .docs import install_docs, publish_result_models
 from .errors import PROBLEM_RESPONSES, install_error_handlers
@@ -55,7 +57,12 @@ def create_app(settings: Settings | None = None,
     # JSON escapes every newline of an inline file: twice the file limit, and room for the form.
     app.add_middleware(BodyGuard, json_limit=settings.max_json_bytes, upload_paths=UPLOAD_PATHS,
                        upload_limit=2 * settings.max_upload_bytes + MULTIPART_OVERHEAD_BYTES)
-    app.add_middleware(SecurityHeaders)  # outermost: on every answer, the guard's refusals too
+    app.add_middleware(AccessGuard, database=app.state.database, require_auth=settings.require_auth,
+                       allowed_hosts=settings.host_names, cors_origins=frozenset(settings.cors_origin_list))
+    if settings.cors_origin_list:  # off unless origins are configured
+        app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origin_list, allow_credentials=False,
+                           allow_methods=["GET", "POST", "DELETE"], allow_headers=["Authorization", "Content-Type"])
+    app.add_middleware(SecurityHeaders)  # outermost: on every answer, the guards' refusals too
 
     api = APIRouter(prefix=API_PREFIX)
     for module in (health, hulls, jobs, effects, studies, tank, waves, demo_studies_routes):

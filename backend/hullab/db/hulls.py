@@ -30,10 +30,10 @@ def hull_summary(hull: Hull) -> dict:
     return to_jsonable({"particulars": particulars, "metadata": hull.metadata})
 
 
-def add_hull(session: Session, hull: Hull, source: str) -> HullRecord:
+def add_hull(session: Session, hull: Hull, source: str, workspace_id: int | None = None) -> HullRecord:
     """Add ``hull`` to the session (flushed, not committed) and return its record."""
     geometry = hull_geometry(hull)
-    record = HullRecord(name=hull.name, source=source, geometry=geometry,
+    record = HullRecord(name=hull.name, source=source, geometry=geometry, workspace_id=workspace_id,
                         content_hash=sha256_hex(geometry), summary=hull_summary(hull))
     session.add(record)
     session.flush()
@@ -44,10 +44,10 @@ def hull_from_record(record: HullRecord) -> Hull:
     return Hull.from_dict(record.geometry)
 
 
-def summary_rows(session: Session) -> list[tuple[HullRecord, dict]]:
-    """Every hull with its stored summary, in id order, without loading geometry; a row stored
-    before summaries existed gets its summary now (once)."""
-    records = session.scalars(select(HullRecord).options(defer(HullRecord.geometry))
+def summary_rows(session: Session, where: object = True) -> list[tuple[HullRecord, dict]]:
+    """Every hull (``where`` holds) with its stored summary, in id order, without loading
+    geometry; a row stored before summaries existed gets its summary now (once)."""
+    records = session.scalars(select(HullRecord).options(defer(HullRecord.geometry)).where(where)
                               .order_by(HullRecord.id)).all()
     rows = []
     for record in records:

@@ -43,6 +43,8 @@ class HullRecord(Base):
     content_hash: Mapped[str] = mapped_column(String(64))
     #: {particulars, metadata}, written at upload, so that listing hulls never reads geometry.
     summary: Mapped[dict[str, Any] | None] = mapped_column(default=None)
+    #: The workspace that owns it; NULL for the shared demo hulls (and for open-mode rows).
+    workspace_id: Mapped[int | None] = mapped_column(ForeignKey("workspaces.id"), index=True)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
 
 
@@ -76,6 +78,7 @@ class Job(Base):
     heartbeat_at: Mapped[datetime | None]
     #: Runs started, the first included; a job whose worker dies this often fails with a reason.
     attempts: Mapped[int] = mapped_column(default=0, server_default="0")
+    workspace_id: Mapped[int | None] = mapped_column(ForeignKey("workspaces.id"), index=True)
 
 
 class JobPart(Base):
@@ -106,6 +109,27 @@ class WorkerHeartbeat(Base):
     hostname: Mapped[str] = mapped_column(String(255), primary_key=True)
     pid: Mapped[int]
     last_seen: Mapped[datetime] = mapped_column(default=utcnow)
+
+
+class Workspace(Base):
+    """Who owns hulls, studies and jobs when access control is on (``HULLAB_REQUIRE_AUTH``)."""
+
+    __tablename__ = "workspaces"
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    name: Mapped[str] = mapped_column(String(100), unique=True)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+
+
+class ApiToken(Base):
+    """A bearer token of a workspace; only its SHA-256 is stored (the token is shown once)."""
+
+    __tablename__ = "api_tokens"
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    workspace_id: Mapped[int] = mapped_column(ForeignKey("workspaces.id"), index=True)
+    token_sha256: Mapped[str] = mapped_column(String(64), unique=True)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
 
 
 class AppMeta(Base):
@@ -139,6 +163,7 @@ class Study(Base):
     #: (then ``conditions`` and ``measurement`` are that record).
     records: Mapped[list[dict[str, Any]] | None] = mapped_column(JSON, nullable=True)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    workspace_id: Mapped[int | None] = mapped_column(ForeignKey("workspaces.id"), index=True)
 
 
 class StudyIteration(Base):

@@ -16,12 +16,13 @@ from .models import Study, StudyDiagnosis, StudyIteration
 
 
 def create_study(session: Session, *, name: str, hull_id: int, kind: str, conditions: dict,
-                 measurement: dict, job_id: str, records: list[dict] | None = None) -> Study:
+                 measurement: dict, job_id: str, records: list[dict] | None = None,
+                 workspace_id: int | None = None) -> Study:
     """Add a study and its iteration 0 (no effects, computed by ``job_id``); flushed, not committed.
     A multi-record study gives ``records`` [{label, conditions, measurement}] and empty
     ``conditions`` and ``measurement``."""
     study = Study(name=name, hull_id=hull_id, kind=kind, conditions=conditions, measurement=measurement,
-                  records=records)
+                  records=records, workspace_id=workspace_id)
     session.add(study)
     session.flush()
     session.add(StudyIteration(study_id=study.id, index=0, effects=[], job_id=job_id))
@@ -77,6 +78,7 @@ def study_count(session: Session) -> int:
     return session.scalar(select(func.count()).select_from(Study)) or 0
 
 
-def list_studies(session: Session, limit: int = 200) -> list[Study]:
-    """Newest first."""
-    return list(session.scalars(select(Study).order_by(Study.created_at.desc(), Study.id.desc()).limit(limit)))
+def list_studies(session: Session, limit: int = 200, where: object = True) -> list[Study]:
+    """Newest first (those for which ``where`` holds)."""
+    return list(session.scalars(select(Study).where(where).order_by(Study.created_at.desc(), Study.id.desc())
+                                .limit(limit)))

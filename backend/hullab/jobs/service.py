@@ -118,9 +118,12 @@ def params_hash(kind_name: str, canonical_params: dict, hull_hashes: dict[int, s
                        "hulls": {str(k): v for k, v in sorted(hull_hashes.items())}})
 
 
-def submit(session: Session, kind_name: str, params: object,
-           enqueue: Callable[[str], object]) -> Submission:
-    """Validate and store a job, then ``enqueue(job_id)``; or return an identical finished job."""
+def submit(session: Session, kind_name: str, params: object, enqueue: Callable[[str], object], *,
+           owner: int | None = None, can_read: Callable[[HullRecord], bool] | None = None) -> Submission:
+    """Validate and store a job, then ``enqueue(job_id)``; or return an identical finished job.
+
+    ``owner`` is the workspace the job belongs to (None: open mode); a hull ``can_read`` refuses
+    is reported missing, and only a job of the same owner is reused."""
     kind = find_kind(kind_name)
     validated = validate_params(kind, params)
     canonical = to_jsonable(validated.model_dump(mode="json"))
@@ -129,7 +132,7 @@ def submit(session: Session, kind_name: str, params: object,
     missing = []
     for hull_id in kind.hull_ids(validated):
         record = session.get(HullRecord, hull_id) if 1 <= hull_id <= MAX_ID else None
-        if record is None:
+        if record is None or (can_read is not None and not can_read(record)):
             missing.append((_hull_location(canonical, hull_id), f"hull {hull_id} does not exist"))
         else:
             hull_hashes[hull_id] = record.content_hash
@@ -144,14 +147,15 @@ def submit(session: Session, kind_name: str, params: object,
 
     digest = params_hash(kind.name, canonical, hull_hashes)
     previous = session.scalars(
-        select(Job).where(Job.params_hash == digest, Job.status == JobStatus.succeeded.value)
+        select(Job).where(Job.params_hash == digest, Job.status == JobStatus.succeeded.value,
+                          Job.workspace_id.is_(None) if owner is None else Job.workspace_id == owner)
         .order_by(Job.finished_at.desc()).limit(1)
     ).first()
     if previous is not None:
         return Submission(previous, reused=True)
 
     job_id = str(uuid.uuid4())
-    job = Job(id=job_id, kind=kind.name, params=canonical, params_hash=digest,
+    job = Job(id=job_id, kind=kind.name, params=canonical, params_hash=digest, workspace_id=owner,
               status=JobStatus.queued.value, progress=0.0, message="queued", celery_task_id=job_id)
     session.add(job)
     session.commit()
@@ -169,8 +173,8 @@ def get_job(session: Session, job_id: str) -> Job | None:
     return session.get(Job, job_id)
 
 
-def list_jobs(session: Session, kind: str | None = None, limit: int = 50) -> list[Job]:
-    query = select(Job).order_by(Job.created_at.desc()).limit(limit)
+def list_jobs(session: Session, kind: str | None = None, limit: int = 50, where: object = True) -> list[Job]:
+    query = select(Job).where(where).order_by(Job.created_at.desc()).limit(limit)
     if kind:
         query = query.where(Job.kind == kind)
     return list(session.scalars(query))

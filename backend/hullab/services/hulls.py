@@ -30,10 +30,12 @@ from hullab.physics.hydrostatics import hydrostatic_table, hydrostatics
 from hullab.physics.loading import Loading
 from hullab.physics.seakeeping.design_sea import design_sea
 
+from . import access
 from .errors import ServiceError, invalid, validation_errors
 
 log = logging.getLogger(__name__)
 
+DEMO_SOURCE = "library:demo"
 UPLOAD_FORMATS = ("offsets_csv", "json", "stl")
 UPLOAD_UNITS = ("m", "cm", "mm")
 MAX_NAME_CHARS = 200
@@ -47,7 +49,7 @@ def _refused(exc: ValueError, default_loc: str) -> ServiceError:
 def get_record(session: Session, hull_id: int, field: str | None = None) -> HullRecord:
     """The stored hull, else a 404 (naming ``field`` of the request body when the id came in one)."""
     record = session.get(HullRecord, hull_id) if 1 <= hull_id <= MAX_ID else None
-    if record is None:
+    if record is None or not access.visible(record):
         reason = f"hull {hull_id} does not exist"
         raise ServiceError(404, f"{field}: {reason}" if field else reason, title="Hull not found",
                            errors=[(field or "hull_id", reason)])
@@ -107,7 +109,7 @@ def uploaded(data: bytes, fmt: str, name: str, units: str, half_hull: bool) -> t
 
 def store(database: Database, hull: Hull, source: str) -> dict:
     with database.session() as session:
-        record = add_hull(session, hull, source)
+        record = add_hull(session, hull, source, workspace_id=access.owner_id())
         session.commit()
         return summary(record)
 
@@ -115,7 +117,8 @@ def store(database: Database, hull: Hull, source: str) -> dict:
 # ---- reading and deleting ------------------------------------------------------------------------
 
 def list_all(session: Session) -> dict:
-    return {"hulls": [summary(record, stored) for record, stored in summary_rows(session)]}
+    rows = summary_rows(session, access.visible_clause(HullRecord))
+    return {"hulls": [summary(record, stored) for record, stored in rows]}
 
 
 def detail(session: Session, hull_id: int) -> dict:
@@ -137,7 +140,13 @@ def detail(session: Session, hull_id: int) -> dict:
 
 
 def delete(session: Session, hull_id: int) -> None:
-    session.delete(get_record(session, hull_id))
+    """Delete a hull with its studies and jobs' reuse; a demo hull is read-only for everyone."""
+    record = get_record(session, hull_id)
+    if record.source == DEMO_SOURCE:
+        raise ServiceError(403, f"hull {hull_id} is a demo hull and read-only for everyone",
+                           title="Read-only", errors=[("hull_id", "a demo hull is read-only")])
+    access.check_writable(record, f"hull {hull_id}")
+    session.delete(record)
     session.commit()
 
 

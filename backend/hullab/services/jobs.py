@@ -11,6 +11,7 @@ from hullab.db.models import Job, JobStatus, as_utc
 from hullab.jobs import recovery, service
 from hullab.jobs.registry import load_kinds, result_to_csv
 
+from . import access
 from .errors import ServiceError
 
 
@@ -30,7 +31,7 @@ def view(job: Job, *, with_result: bool = True) -> dict[str, Any]:
 
 def get(session: Session, job_id: str) -> Job:
     job = service.get_job(session, job_id)
-    if job is None:
+    if job is None or not access.visible(job):
         raise ServiceError(404, f"job {job_id} does not exist", title="Job not found")
     return job
 
@@ -51,7 +52,7 @@ def submit(session: Session, kind: str, params: dict, enqueue: Callable[[str], o
            worker_alive: bool = True) -> dict:
     """Queue a job, or return the stored identical one (``reused``: true) without recomputing.
     While no worker is alive the job is still accepted (202), with ``warning`` saying so."""
-    submission = service.submit(session, kind, params, enqueue)
+    submission = submit_owned(session, kind, params, enqueue)
     out = {"job_id": submission.job.id, "status": submission.job.status, "reused": submission.reused,
            "worker": "ok" if worker_alive else "unavailable"}
     if not worker_alive and submission.job.status == JobStatus.queued.value:
@@ -59,10 +60,17 @@ def submit(session: Session, kind: str, params: dict, enqueue: Callable[[str], o
     return out
 
 
+def submit_owned(session: Session, kind: str, params: object, enqueue: Callable[[str], object]) -> service.Submission:
+    """``service.submit`` for the current caller: the job is theirs, it may use only hulls they
+    can read, and it reuses only their own (or, in open mode, unowned) results."""
+    return service.submit(session, kind, params, enqueue, owner=access.owner_id(), can_read=access.visible)
+
+
 def cancel(session: Session, job_id: str) -> dict:
     """Cancel a queued or running job (it ends ``failed``, error "cancelled on request"); 409 if
     it had already finished."""
     job = get(session, job_id)
+    access.check_writable(job, f"job {job_id}")
     if not recovery.cancel(session, job_id):
         raise ServiceError(409, f"job {job_id} already {job.status}; only a queued or running job can be cancelled",
                            title="Job already finished")
@@ -71,7 +79,8 @@ def cancel(session: Session, job_id: str) -> dict:
 
 
 def list_recent(session: Session, kind: str | None, limit: int) -> dict:
-    return {"jobs": [view(j, with_result=False) for j in service.list_jobs(session, kind, limit)]}
+    jobs = service.list_jobs(session, kind, limit, where=access.visible_clause(Job))
+    return {"jobs": [view(j, with_result=False) for j in jobs]}
 
 
 def result_csv(job: Job) -> str:

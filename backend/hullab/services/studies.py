@@ -25,9 +25,10 @@ from hullab.workbench.catalog import EFFECTS
 from hullab.workbench.conditions import ConditionsError, validate_conditions
 from hullab.workbench.measurements import MeasurementCSVError, parse_measurement_csv
 
+from . import access, study_views
 from .errors import ServiceError, invalid
-from . import study_views
 from .hulls import get_record
+from .jobs import submit_owned
 
 CSV_FIELD = "measurements_csv"
 Enqueue = Callable[[str], object]
@@ -48,7 +49,7 @@ def _submit(session, kind: str, params: dict, enqueue, rename: dict[str, str] | 
     """``service.submit``; its input errors become 422s naming the request's own fields (without
     the ``params.`` prefix, and renamed by ``rename`` prefix -> prefix)."""
     try:
-        return service.submit(session, kind, params, enqueue)
+        return submit_owned(session, kind, params, enqueue)
     except JobInputError as exc:
         title = "Unknown hull" if exc.title == "Unknown hull" else "Invalid request"
         raise _renamed(exc.errors, rename, title) from None
@@ -80,10 +81,13 @@ def _renamed(errors: list[tuple[str, str]], rename: dict[str, str] | None, title
     return invalid(out, title)
 
 
-def get_study(session, study_id: int) -> Study:
+def get_study(session, study_id: int, *, to_change: bool = False) -> Study:
+    """The study, if the caller may read it (and change it, with ``to_change``); else 404 (403)."""
     study = store.get_study(session, study_id)
-    if study is None:
+    if study is None or not access.visible(study):
         raise ServiceError(404, f"study {study_id} does not exist", title="Study not found")
+    if to_change:
+        access.check_writable(study, f"study {study_id}")
     return study
 
 
@@ -93,7 +97,7 @@ def view(session, study_id: int, with_measurement: bool = True) -> dict:
 
 def list_summaries(session, kind: str | None, limit: int) -> dict:
     """Studies, newest first (of one kind if given), each with its latest iteration's status and RMSE."""
-    rows = [s for s in store.list_studies(session, limit) if kind is None or s.kind == kind]
+    rows = [s for s in store.list_studies(session, limit, access.visible_clause(Study)) if kind is None or s.kind == kind]
     return {"studies": [study_views.study_summary(session, s) for s in rows]}
 
 
@@ -148,13 +152,14 @@ def create_study(session: Session, enqueue: Enqueue, *, hull_id: int, kind: str,
     study = store.create_study(session, name=name[:200], hull_id=hull.id, kind=kind,
                                conditions=data_params.get("conditions", {}),
                                measurement=data_params.get("measurement", {}),
-                               records=data_params.get("records"), job_id=submission.job.id)
+                               records=data_params.get("records"), job_id=submission.job.id,
+                               workspace_id=access.owner_id())
     session.commit()
     return {**study_views.study_view(session, study, with_measurement=False), "job_id": submission.job.id}
 
 
 def delete_study(session: Session, study_id: int) -> None:
-    store.delete_study(session, get_study(session, study_id))
+    store.delete_study(session, get_study(session, study_id, to_change=True))
     session.commit()
 
 
@@ -176,7 +181,7 @@ def _latest_succeeded(session, study: Study, action: str):
 
 def diagnose(session: Session, study_id: int, enqueue: Enqueue) -> dict:
     """Queue the diagnosis of the latest iteration (409 while it has not succeeded)."""
-    study = get_study(session, study_id)
+    study = get_study(session, study_id, to_change=True)
     latest, result = _latest_succeeded(session, study, "diagnose")
     params = _study_params(study, latest.effects, result.get("parameters"), latest.index)
     params["history"] = [list(r.effects) for r in store.iterations(session, study.id) if r.index < latest.index]
@@ -225,7 +230,7 @@ def new_effects(kind: str, current: list[str], add: list[str], remove: list[str]
 def add_iteration(session: Session, study_id: int, add: list[str], remove: list[str], enqueue: Enqueue) -> dict:
     """Queue the next iteration: the latest's effects minus ``remove`` plus ``add``, fitted from
     the latest's values."""
-    study = get_study(session, study_id)
+    study = get_study(session, study_id, to_change=True)
     latest = store.latest_iteration(session, study.id)
     effects = new_effects(study.kind, list(latest.effects), add, remove, latest.index)
     result = _succeeded_result(session, latest.job_id) or {}
@@ -255,7 +260,7 @@ def add_iteration(session: Session, study_id: int, add: list[str], remove: list[
 
 def undo_iteration(session: Session, study_id: int, index: int) -> None:
     """Delete the latest iteration (not iteration 0, the base model) and its diagnoses."""
-    study = get_study(session, study_id)
+    study = get_study(session, study_id, to_change=True)
     rows = {r.index: r for r in store.iterations(session, study.id)}
     if index not in rows:
         raise ServiceError(404, f"study {study_id} has no iteration {index}", title="Iteration not found")

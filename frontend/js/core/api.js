@@ -5,6 +5,8 @@
 // that caused it: `err.field` is the dotted location ("params.loading.KG_m", "parameters.L_m",
 // "file", "draft_m") and `err.fieldErrors` lists every {field, msg} the server reported.
 
+import { askForToken, authHeaders } from "./auth.js";
+
 export const API = "/api/v1";
 
 export class ApiError extends Error {
@@ -71,7 +73,7 @@ function problemToError(status, body, fallbackText) {
  * request(method, path, {json, form, query, signal}) -> parsed JSON (or null for 204).
  * `path` is relative to /api/v1 unless it starts with "/".
  */
-export async function request(method, path, { json, form, query, signal } = {}) {
+export async function request(method, path, { json, form, query, signal, retried = false } = {}) {
   let url = path.startsWith("/") && !path.startsWith(API) ? API + path : path;
   if (!url.startsWith("/")) url = `${API}/${url}`;
   if (query) {
@@ -82,7 +84,7 @@ export async function request(method, path, { json, form, query, signal } = {}) 
     const s = qs.toString();
     if (s) url += (url.includes("?") ? "&" : "?") + s;
   }
-  const init = { method, headers: { Accept: "application/json, application/problem+json" }, signal };
+  const init = { method, headers: { Accept: "application/json, application/problem+json", ...authHeaders() }, signal };
   if (json !== undefined) {
     init.headers["Content-Type"] = "application/json";
     init.body = JSON.stringify(json);
@@ -95,6 +97,11 @@ export async function request(method, path, { json, form, query, signal } = {}) 
   } catch (e) {
     if (e.name === "AbortError") throw e;
     throw new ApiError({ status: 0, title: "Network error", detail: `Cannot reach the API (${e.message}).` });
+  }
+  if (resp.status === 401 && !retried) {
+    // The server requires a token (or the one in use was revoked): ask once, then retry.
+    const given = await askForToken(authHeaders().Authorization ? "The token in use was refused." : "");
+    if (given) return request(method, path, { json, form, query, signal, retried: true });
   }
   if (resp.status === 204) return null;
   const text = await resp.text();
@@ -118,7 +125,7 @@ export async function request(method, path, { json, form, query, signal } = {}) 
 export const api = {
   // 503 means "not ready yet" and still carries the health document: read it either way.
   health: async () => {
-    const resp = await fetch(`${API}/health`, { headers: { Accept: "application/json" } });
+    const resp = await fetch(`${API}/health`, { headers: { Accept: "application/json", ...authHeaders() } });
     return resp.json();
   },
   generators: () => request("GET", "/generators"),

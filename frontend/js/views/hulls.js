@@ -91,7 +91,9 @@ function hullTable(list, state, refresh, listMsg) {
   const rows = list.map((hull) => {
     const p = particulars(hull);
     const href = `#/hulls/${encodeURIComponent(hull.id)}`;
-    const del = h("button", { type: "button", class: "btn small danger-ghost", title: "Delete this hull" }, "Delete");
+    const demo = hull.source === "library:demo";
+    const del = h("button", { type: "button", class: "btn small danger-ghost", disabled: demo,
+      title: demo ? "Demo hulls are read-only for everyone" : "Delete this hull" }, "Delete");
     del.addEventListener("click", async () => {
       if (del.dataset.armed !== "1") {
         del.dataset.armed = "1";
