@@ -13,6 +13,7 @@ x-hullab-env: &hullab-env
   HULLAB_REQUIRE_AUTH: "${HULLAB_REQUIRE_AUTH:-true}"
   HULLAB_ALLOWED_HOSTS: "${HULLAB_ALLOWED_HOSTS:-localhost,127.0.0.1,::1}"
   HULLAB_CORS_ORIGINS: "${HULLAB_CORS_ORIGINS:-}"
+  HULLAB_LOG_FORMAT: json
 
 services:
   postgres:

@@ -30,8 +30,6 @@ def _settings(args: argparse.Namespace) -> Settings:
     host = getattr(args, "host", None)
     if host and host not in ("0.0.0.0", "::") and host.lower() not in settings.host_names:
         settings.allowed_hosts = f"{settings.allowed_hosts},{host}"  # the address it binds answers
-    # Children (the worker) and anything else started from here read the same settings.
-    os.environ.update(settings.as_env())
     return settings
 
 
@@ -171,7 +169,8 @@ def api(args: argparse.Namespace) -> int:
 
 
 def worker(args: argparse.Namespace) -> int:
-    _settings(args)
+    # The worker reads its settings from the environment: hand it these (the data dir's URLs).
+    os.environ.update(_settings(args).as_env())
     command = worker_command(args.concurrency)
     os.execv(command[0], command)  # the worker becomes this process: signals reach Celery directly
 
@@ -206,6 +205,64 @@ def db_upgrade(args: argparse.Namespace) -> int:
         settings.ensure_data_dir()
     Database(settings.database_url).init_schema()
     print("database schema is at head")
+    return 0
+
+
+def _sqlite_path(settings: Settings, command: str) -> Path | None:
+    if not settings.database_url.startswith("sqlite:///"):
+        print(f"hullab db {command}: the database is not SQLite ({settings.database_url.split(':', 1)[0]}); "
+              "use pg_dump / pg_restore (see the README, Operations)", file=sys.stderr)
+        return None
+    return Path(settings.database_url[len("sqlite:///"):])
+
+
+def db_backup(args: argparse.Namespace) -> int:
+    """A consistent copy of the SQLite database while the server runs (SQLite's online backup)."""
+    import sqlite3
+
+    settings = _settings(args)
+    source = _sqlite_path(settings, "backup")
+    if source is None:
+        return 2
+    if not source.exists():
+        print(f"hullab db backup: no database at {source}", file=sys.stderr)
+        return 2
+    target = Path(args.file)
+    if target.exists():
+        print(f"hullab db backup: {target} exists; choose a new file", file=sys.stderr)
+        return 2
+    with sqlite3.connect(source) as src, sqlite3.connect(target) as dst:
+        src.backup(dst)
+    print(f"backed up {source} to {target}")
+    return 0
+
+
+def db_restore(args: argparse.Namespace) -> int:
+    """Put a backup in place of the SQLite database (stop the server first), then bring it to
+    the current schema: a backup from an older hullab is upgraded."""
+    import sqlite3
+
+    settings = _settings(args)
+    target = _sqlite_path(settings, "restore")
+    if target is None:
+        return 2
+    source = Path(args.file)
+    try:
+        with sqlite3.connect(f"file:{source}?mode=ro", uri=True) as check:
+            ok = check.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+            ok = ok and check.execute("SELECT count(*) FROM sqlite_master WHERE name = 'hulls'").fetchone()[0] == 1
+    except sqlite3.Error:
+        ok = False
+    if not ok:
+        print(f"hullab db restore: {source} is not a hullab SQLite backup", file=sys.stderr)
+        return 2
+    settings.ensure_data_dir()
+    with sqlite3.connect(source) as src, sqlite3.connect(target) as dst:
+        src.backup(dst)
+    from hullab.db.session import Database
+
+    Database(settings.database_url).init_schema()
+    print(f"restored {target} from {source}; schema at head")
     return 0
 
 
@@ -356,6 +413,14 @@ def build_parser() -> argparse.ArgumentParser:
     upgrade_parser = db_commands.add_parser("upgrade", help="alembic upgrade head")
     add_common(upgrade_parser, http=False)
     upgrade_parser.set_defaults(func=db_upgrade)
+    backup_parser = db_commands.add_parser("backup", help="copy the SQLite database (safe while serving)")
+    add_common(backup_parser, http=False)
+    backup_parser.add_argument("file", help="the backup file to write (must not exist)")
+    backup_parser.set_defaults(func=db_backup)
+    restore_parser = db_commands.add_parser("restore", help="replace the SQLite database by a backup (server stopped)")
+    add_common(restore_parser, http=False)
+    restore_parser.add_argument("file", help="a file written by hullab db backup")
+    restore_parser.set_defaults(func=db_restore)
 
     token_parser = commands.add_parser("token", help="API tokens of workspaces (access control)")
     token_commands = token_parser.add_subparsers(dest="token_command", required=True)
@@ -393,7 +458,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    from hullab.jobs import log_context
+
+    log_context.configure(Settings().log_format)
     args = build_parser().parse_args(argv)
     return args.func(args)
 

@@ -39,6 +39,8 @@ class Settings(BaseSettings):
     allowed_hosts: str = "localhost,127.0.0.1,::1"
     #: Origins (``https://app.example``) allowed to call the API from a browser; none by default.
     cors_origins: str = ""
+    #: ``text`` (a terminal) or ``json`` (one object per line, with the job id; compose).
+    log_format: str = "text"
     frontend_dir: Path = DEFAULT_FRONTEND_DIR
     seed_demo_hulls: bool = True
 
@@ -76,6 +78,7 @@ class Settings(BaseSettings):
             "HULLAB_REQUIRE_AUTH": str(self.require_auth).lower(),
             "HULLAB_ALLOWED_HOSTS": self.allowed_hosts,
             "HULLAB_CORS_ORIGINS": self.cors_origins,
+            "HULLAB_LOG_FORMAT": self.log_format,
             "HULLAB_FRONTEND_DIR": str(self.frontend_dir),
             "HULLAB_SEED_DEMO_HULLS": str(self.seed_demo_hulls).lower(),
         }

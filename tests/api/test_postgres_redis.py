@@ -14,6 +14,7 @@ import socket
 import subprocess
 import tempfile
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -59,9 +60,10 @@ def _need(binary: str | None, what: str) -> str:
     return binary
 
 
-@pytest.fixture
-def postgres_url():
-    """A throw-away cluster. PostgreSQL refuses to run as root, so as root use the postgres user."""
+@contextmanager
+def running_postgres():
+    """A throw-away cluster (its URL). PostgreSQL refuses to run as root, so as root use the
+    postgres user. Also used by benchmarks/load.py."""
     _need(INITDB and PG_CTL, "PostgreSQL (initdb, pg_ctl)")
     as_root = os.geteuid() == 0
     run_as = ["runuser", "-u", "postgres", "--"] if as_root else []
@@ -84,12 +86,13 @@ def postgres_url():
         shutil.rmtree(data_dir, ignore_errors=True)
 
 
-@pytest.fixture
-def redis_url(tmp_path):
+@contextmanager
+def running_redis(directory: Path):
+    """A throw-away Redis (its URL) keeping its files in ``directory``."""
     _need(REDIS, "redis-server")
     port = _free_port()
     process = subprocess.Popen([REDIS, "--port", str(port), "--bind", "127.0.0.1", "--save", "",
-                                "--appendonly", "no", "--dir", str(tmp_path)],
+                                "--appendonly", "no", "--dir", str(directory)],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         _wait_for_port(port)
@@ -97,6 +100,18 @@ def redis_url(tmp_path):
     finally:
         process.terminate()
         process.wait(10)
+
+
+@pytest.fixture
+def postgres_url():
+    with running_postgres() as url:
+        yield url
+
+
+@pytest.fixture
+def redis_url(tmp_path):
+    with running_redis(tmp_path) as url:
+        yield url
 
 
 def test_job_end_to_end_on_postgres_and_redis(postgres_url, redis_url, tmp_path):

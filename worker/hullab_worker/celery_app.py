@@ -6,9 +6,10 @@ builds the same app for any settings (tests use it with other brokers).
 
 from __future__ import annotations
 
-from celery import Celery
+from celery import Celery, signals
 
 from hullab.config import Settings
+from hullab.jobs import log_context
 from hullab.jobs.queue import celery_config
 
 from . import heartbeat, tasks
@@ -19,6 +20,13 @@ def create_worker_app(settings: Settings) -> Celery:
     app.conf.update(celery_config(settings))
     tasks.register_tasks(app)
     heartbeat.install(app)
+
+    def _log_format(logger=None, loglevel=None, **_kwargs) -> None:
+        """Celery's own handlers get hullab's format (``HULLAB_LOG_FORMAT``) and the job id."""
+        log_context.configure(settings.log_format, level=loglevel or 20, logger=logger)
+
+    signals.after_setup_logger.connect(_log_format, weak=False)
+    signals.after_setup_task_logger.connect(_log_format, weak=False)
     return app
 
 

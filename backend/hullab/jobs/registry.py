@@ -20,6 +20,11 @@ if TYPE_CHECKING:
     from hullab.physics.hull.types import Hull
 
 
+class KindError(TypeError):
+    """A job kind broke its own contract (a result not of its model, a split not a list): a
+    bug of the kind, reported as it is so its author sees what to fix."""
+
+
 class JobContext(Protocol):
     """What a running job may ask of its environment."""
 
@@ -82,7 +87,7 @@ def check_result(kind: JobKind, result: dict) -> None:
         kind.result_model.model_validate(result)
     except pydantic.ValidationError as exc:
         where = "; ".join(f"{'.'.join(map(str, e['loc']))}: {e['msg']}" for e in exc.errors()[:3])
-        raise TypeError(f"job kind {kind.name!r}: the result breaks {kind.result_model.__name__}: {where}") from None
+        raise KindError(f"job kind {kind.name!r}: the result breaks {kind.result_model.__name__}: {where}") from None
 
 
 def load_kinds() -> dict[str, JobKind]:

@@ -23,6 +23,7 @@ import uuid
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
+import numpy as np
 import pydantic
 from sqlalchemy import insert, select, update
 from sqlalchemy.orm import Session, sessionmaker
@@ -34,8 +35,9 @@ from hullab.contracts.jsonsafe import sha256_hex, to_jsonable
 from hullab.db.models import HullRecord, Job, JobPart, JobStatus, PartStatus
 from hullab.physics.hull.types import Hull
 
+from . import log_context
 from .lease import MAX_ATTEMPTS, Lease, Superseded, new_token, stale_before
-from .registry import JobKind, check_result, load_kinds
+from .registry import JobKind, KindError, check_result, load_kinds
 from ..physics.errors import InputError
 
 log = logging.getLogger(__name__)
@@ -217,11 +219,29 @@ class DatabaseJobContext:
             session.commit()
 
 
+#: Numerical failures as a user can act on them (the traceback goes to the worker log).
+PLAIN_FAILURES: tuple[tuple[type[BaseException], str], ...] = (
+    (OverflowError, "a number overflowed while computing: the inputs' magnitudes (speeds, wave "
+                    "heights, dimensions, durations) are beyond what this model handles"),
+    (FloatingPointError, "the computation became invalid (a NaN or an infinity) for these inputs"),
+    (ZeroDivisionError, "a division by zero for these inputs (a zero length, speed, period or step?)"),
+    (MemoryError, "out of memory: fewer frequencies, headings, speeds or a shorter duration"),
+    (RecursionError, "the computation nested too deeply for these inputs"),
+    (np.linalg.LinAlgError, "the equations are singular for these inputs (a degenerate hull or loading?)"),
+)
+
+
 def describe_failure(exc: BaseException) -> str:
-    """One line for the user. Input errors speak for themselves; others name their type."""
+    """One line for the user. Input errors speak for themselves (they name their field);
+    numerical failures say what to change; anything else names its type and points to the log."""
+    for kind, message in PLAIN_FAILURES:
+        if isinstance(exc, kind):
+            return message
+    if isinstance(exc, KindError):
+        return str(exc)[:1000]
     if isinstance(exc, ValueError) and not isinstance(exc, pydantic.ValidationError):
-        return str(exc)
-    return f"{type(exc).__name__}: {exc}"
+        return str(exc)[:1000]
+    return f"internal error ({type(exc).__name__}); the worker log has the details under this job's id"
 
 
 class PartContext(DatabaseJobContext):
@@ -269,17 +289,17 @@ def execute(job_id: str, sessions: sessionmaker, enqueue_part: EnqueuePart | Non
         _finish(sessions, job_id, status=JobStatus.failed, claim=token, error=died_too_often(attempts - 1))
         return JobStatus.failed.value
 
-    with Lease(sessions, token, job_id) as lease:
+    with Lease(sessions, token, job_id) as lease, log_context.running(job_id):
         try:
             kind = kinds.get(kind_name)
             if kind is None:
-                raise LookupError(f"job kind {kind_name!r} is not registered in this worker")
+                raise KindError(f"job kind {kind_name!r} is not registered in this worker")
             params = kind.params_model.model_validate(raw_params)
             context = DatabaseJobContext(sessions, job_id, lease)
             if kind.split is not None and enqueue_part is not None:
                 payloads = kind.split(params, context)
                 if not isinstance(payloads, list) or not all(isinstance(p, dict) for p in payloads):
-                    raise TypeError(f"job kind {kind_name!r}: split must return a list of dicts")
+                    raise KindError(f"job kind {kind_name!r}: split must return a list of dicts")
                 if len(payloads) > 1:
                     return _fan_out(sessions, job_id, [to_jsonable(p) for p in payloads], enqueue_part, token)
             result = _checked(kind, kind.run(params, context), f"job kind {kind_name!r} returned")
@@ -325,7 +345,7 @@ def _claim_job(sessions: sessionmaker, job_id: str, token: str) -> tuple[str, di
 def _checked(kind: JobKind, result: object, what: str) -> dict:
     """A kind's result as stored: a dict, JSON-safe, valid against the kind's result model."""
     if not isinstance(result, dict):
-        raise TypeError(f"{what} {type(result).__name__}, not dict")
+        raise KindError(f"{what} {type(result).__name__}, not dict")
     result = to_jsonable(result)
     check_result(kind, result)
     return result
@@ -443,16 +463,16 @@ def execute_part(job_id: str, index: int, sessions: sessionmaker) -> str:
     if attempts > MAX_ATTEMPTS:
         return _fail_part(sessions, job_id, index, total, died_too_often(attempts - 1), token)
 
-    with Lease(sessions, token, job_id, index) as lease:
+    with Lease(sessions, token, job_id, index) as lease, log_context.running(job_id, index):
         try:
             kind = kinds.get(kind_name)
             if kind is None or kind.run_part is None:
-                raise LookupError(f"job kind {kind_name!r} with parts is not registered in this worker")
+                raise KindError(f"job kind {kind_name!r} with parts is not registered in this worker")
             payload = _part_payload(sessions, job_id, index)
             result = kind.run_part(kind.params_model.model_validate(raw_params), payload,
                                    PartContext(sessions, job_id, lease))
             if not isinstance(result, dict):
-                raise TypeError(f"job kind {kind_name!r}: run_part returned {type(result).__name__}, not dict")
+                raise KindError(f"job kind {kind_name!r}: run_part returned {type(result).__name__}, not dict")
             result = to_jsonable(result)
         except Superseded:
             log.warning("part %d of job %s: this run was superseded; result dropped", index, job_id)
@@ -579,7 +599,7 @@ def _combine(sessions: sessionmaker, job_id: str, kinds: dict[str, JobKind], kin
     try:
         kind = kinds.get(kind_name)
         if kind is None or kind.combine is None:
-            raise LookupError(f"job kind {kind_name!r} with parts is not registered in this worker")
+            raise KindError(f"job kind {kind_name!r} with parts is not registered in this worker")
         with sessions() as session:
             results = list(session.scalars(
                 select(JobPart.result).where(JobPart.job_id == job_id).order_by(JobPart.index)))

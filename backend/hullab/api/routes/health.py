@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Response
+import time
+
+from fastapi import APIRouter, Request, Response
 
 from hullab.services import health as service
 
@@ -12,10 +14,39 @@ router = APIRouter(tags=["health"])
 
 
 @router.get("/health", responses={503: {"description": "database or worker not ready"}})
-def health(database: DatabaseDep, response: Response) -> dict:
-    """``status`` is ``ok`` (200) when the database answers and a worker beat within the last
-    15 s; otherwise ``degraded`` with 503, so ``curl -f`` and load balancers wait for both."""
-    out = service.status(database)
+def health(database: DatabaseDep, request: Request, response: Response) -> dict:
+    """``status`` is ``ok`` (200) when the database and the broker answer and a worker beat
+    within the last 15 s; otherwise ``degraded`` with 503, so ``curl -f`` and load balancers
+    wait for all three. ``api``, ``database``, ``broker``, ``worker`` give each part's state,
+    ``workers`` each worker's last beat and ``live_workers`` how many beat recently."""
+    out = service.status(database, broker_check=_broker_check(request))
     if out["status"] != "ok":
         response.status_code = 503
     return out
+
+
+BROKER_CHECK_EVERY_S = 5.0
+
+
+def _broker_check(request: Request):
+    """Connect to the broker (2 s at most), at most every 5 s (the dashboard polls health); None
+    when the app sends no messages itself (tests with an in-process queue)."""
+    state = request.app.state
+    sender = getattr(state, "celery_sender", None)
+    if sender is None:
+        return None
+
+    def check() -> None:
+        last_at, last_error = getattr(state, "broker_checked", (-1e9, None))
+        if time.monotonic() - last_at >= BROKER_CHECK_EVERY_S:
+            try:
+                with sender.connection_for_write() as connection:
+                    connection.ensure_connection(max_retries=0, timeout=2)
+                last_error = None
+            except Exception as exc:
+                last_error = exc
+            state.broker_checked = (time.monotonic(), last_error)
+        if last_error is not None:
+            raise last_error
+
+    return check

@@ -1,0 +1,189 @@
+"""Load on loopback: many clients mixing reads and job submissions against ``hullab api`` with
+1, 2 and 4 worker processes, on the embedded stack and (``--stack redis``) on PostgreSQL + Redis.
+
+    python benchmarks/load.py                         # 50 clients x 60 s, workers 1 2 4, embedded
+    python benchmarks/load.py --seconds 15 --workers 1 --stack embedded redis
+    python benchmarks/load.py --map                   # and the susceptibility map, 1 vs 2 workers
+
+Each client loops until the time is up: 85 % reads (the library, one hull, the job list, the
+studies, health) and 15 % submissions of a KN table with drafts no other client asked for (so
+each is computed). Printed per run: read and submit latency percentiles [ms], errors (any 5xx,
+refused connection or unexpected 4xx), and jobs finished per second. Bounded: it stops by
+itself (the run, then at most 60 s for the queue to drain) and cleans up its processes.
+Issue 12's targets: reads p95 under 300 ms at 50 clients, zero errors; the map at 1.8x or more
+from one to two workers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import os
+import random
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import httpx
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from fanout import REPO_ROOT, worker_processes  # noqa: E402
+
+from hullab.config import Settings  # noqa: E402
+
+READ_SHARE = 0.85
+DRAIN_S = 60.0
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _start_api(settings: Settings, port: int, log: Path) -> subprocess.Popen:
+    env = {**{k: v for k, v in os.environ.items() if not k.startswith("HULLAB_")}, **settings.as_env()}
+    with open(log, "wb") as out:
+        api = subprocess.Popen([sys.executable, "-m", "hullab.cli", "api", "--host", "127.0.0.1", "--port", str(port)],
+                               env=env, stdout=out, stderr=subprocess.STDOUT, cwd=REPO_ROOT)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        try:
+            if httpx.get(f"http://127.0.0.1:{port}/api/v1/hulls", timeout=2).status_code == 200:
+                return api
+        except httpx.HTTPError:
+            pass
+        time.sleep(0.2)
+    api.kill()
+    raise RuntimeError(f"hullab api did not start:\n{log.read_text()[-2000:]}")
+
+
+def _percentile(values: list[float], q: float) -> float:
+    if not values:
+        return float("nan")
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(round(q / 100 * (len(ordered) - 1))))]
+
+
+def _client(base: str, deadline: float, seed: int, hull_ids: list[int], out: dict, run_index: int) -> None:
+    rng = random.Random(seed)
+    with httpx.Client(base_url=base, timeout=30) as http:
+        job_ids = [None]
+        n = 0
+        while time.monotonic() < deadline:
+            n += 1
+            started = time.perf_counter()
+            try:
+                if rng.random() < READ_SHARE:
+                    path = rng.choice(["/hulls", f"/hulls/{rng.choice(hull_ids)}", "/jobs?limit=20", "/studies",
+                                       "/health"] + ([f"/jobs/{job_ids[-1]}"] if job_ids[-1] else []))
+                    r = http.get(path)
+                    ok = r.status_code == 200 or (path == "/health" and r.status_code == 503)
+                    out["reads"].append((time.perf_counter() - started) * 1000)
+                else:
+                    # a draft of the 3 m deep box barge no other request of any run asked for
+                    key = (run_index * 1_000_003 + seed * 7919 + n) % 1_000_000
+                    drafts = [round(0.5 + 1.5 * key / 1_000_000, 6)]
+                    r = http.post("/jobs", json={"kind": "kn", "params": {"hull_id": hull_ids[0], "drafts_m": drafts,
+                                                                          "heels_deg": [0, 10, 20]}})
+                    ok = r.status_code == 202
+                    out["submits"].append((time.perf_counter() - started) * 1000)
+                    if ok:
+                        job_ids.append(r.json()["job_id"])
+                        out["jobs"].append(r.json()["job_id"])
+                if not ok:
+                    out["errors"].append(f"{r.request.method} {r.request.url.path}: {r.status_code}")
+            except httpx.HTTPError as exc:
+                out["errors"].append(f"{type(exc).__name__}: {exc}")
+
+
+def run(stack: str, workers: int, clients: int, seconds: float, tmp: Path, urls: dict[str, str],
+        run_index: int) -> dict:
+    data = tmp / f"{stack}-{workers}"
+    extra = {"database_url": urls["postgres"], "broker_url": urls["redis"]} if stack == "redis" else {}
+    settings = Settings(data_dir=data, seed_demo_hulls=True, **extra)
+    settings.ensure_data_dir()
+    port = _free_port()
+    api = _start_api(settings, port, data / "api.log")
+    base = f"http://127.0.0.1:{port}/api/v1"
+    try:
+        with worker_processes(settings, workers, log_dir=data / "logs"):
+            hulls = httpx.get(f"{base}/hulls", timeout=10).json()["hulls"]
+            box = [h["id"] for h in hulls if h["name"].startswith("Box barge")]
+            hull_ids = box + [h["id"] for h in hulls if h["id"] not in box]
+            out: dict[str, list] = {"reads": [], "submits": [], "errors": [], "jobs": []}
+            deadline = time.monotonic() + seconds
+            threads = [threading.Thread(target=_client, args=(base, deadline, i, hull_ids, out, run_index)) for i in range(clients)]
+            started = time.monotonic()
+            for t in threads:
+                t.start()
+            for t in threads:
+                t.join()
+            done = _wait_jobs(base, out["jobs"], time.monotonic() + DRAIN_S)
+            elapsed = time.monotonic() - started
+    finally:
+        api.terminate()
+        api.wait(30)
+    return {"stack": stack, "workers": workers, "clients": clients, "reads": out["reads"],
+            "submits": out["submits"], "errors": out["errors"], "jobs": len(out["jobs"]), "done": done,
+            "jobs_per_s": done / elapsed}
+
+
+def _wait_jobs(base: str, job_ids: list[str], deadline: float) -> int:
+    pending = set(job_ids)
+    with httpx.Client(base_url=base, timeout=30) as http:
+        while pending and time.monotonic() < deadline:
+            for job_id in list(pending):
+                if http.get(f"/jobs/{job_id}").json()["status"] in ("succeeded", "failed"):
+                    pending.discard(job_id)
+            time.sleep(0.5)
+    return len(job_ids) - len(pending)
+
+
+def _services(tmp: Path, stack: contextlib.ExitStack) -> dict[str, str]:
+    """PostgreSQL and Redis on loopback, started as the tests start them."""
+    sys.path.insert(0, str(REPO_ROOT))
+    from tests.api.test_postgres_redis import running_postgres, running_redis
+
+    return {"postgres": stack.enter_context(running_postgres()), "redis": stack.enter_context(running_redis(tmp))}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--clients", type=int, default=50)
+    ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--workers", type=int, nargs="+", default=[1, 2, 4])
+    ap.add_argument("--stack", nargs="+", choices=["embedded", "redis"], default=["embedded"])
+    ap.add_argument("--map", action="store_true", help="also time the susceptibility map on 1 and 2 workers")
+    args = ap.parse_args()
+    print(f"{args.clients} clients x {args.seconds:.0f} s, {READ_SHARE:.0%} reads; latencies in ms")
+    print(f"{'stack':9s} {'workers':>7s} {'reads':>7s} {'p50':>6s} {'p95':>6s} {'p99':>6s} "
+          f"{'submits':>7s} {'p95':>6s} {'errors':>6s} {'jobs':>5s} {'done':>5s} {'jobs/s':>6s}")
+    with tempfile.TemporaryDirectory(prefix="hullab-load-") as tmp, contextlib.ExitStack() as services:
+        urls = _services(Path(tmp), services) if "redis" in args.stack else {}
+        runs = [(stack, workers) for stack in args.stack for workers in args.workers]
+        for run_index, (stack, workers) in enumerate(runs):
+            r = run(stack, workers, args.clients, args.seconds, Path(tmp), urls, run_index)
+            print(f"{stack:9s} {workers:7d} {len(r['reads']):7d} {_percentile(r['reads'], 50):6.0f} "
+                  f"{_percentile(r['reads'], 95):6.0f} {_percentile(r['reads'], 99):6.0f} {len(r['submits']):7d} "
+                  f"{_percentile(r['submits'], 95):6.0f} {len(r['errors']):6d} {r['jobs']:5d} {r['done']:5d} "
+                  f"{r['jobs_per_s']:6.2f}", flush=True)
+            for error in sorted(set(r["errors"]))[:5]:
+                print(f"          error: {error}")
+    if args.map:
+        from roll import map_rows
+
+        rows = map_rows()
+        base = rows[0][1]
+        print("\nsusceptibility map (benchmarks/roll.py's 400 simulations):")
+        for workers, seconds, parts in rows:
+            print(f"  {workers} worker(s): {seconds:7.1f} s, {parts} parts, speed-up {base / seconds:4.2f}x")
+
+
+if __name__ == "__main__":
+    main()
