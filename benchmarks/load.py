@@ -90,7 +90,7 @@ def _client(base: str, deadline: float, seed: int, hull_ids: list[int], out: dic
                     key = (run_index * 1_000_003 + seed * 7919 + n) % 1_000_000
                     drafts = [round(0.5 + 1.5 * key / 1_000_000, 6)]
                     r = http.post("/jobs", json={"kind": "kn", "params": {"hull_id": hull_ids[0], "drafts_m": drafts,
-                                                                          "heels_deg": [0, 10, 20]}})
+                                                                          "heels_deg": [10, 20, 30]}})
                     ok = r.status_code == 202
                     out["submits"].append((time.perf_counter() - started) * 1000)
                     if ok:

@@ -21,7 +21,8 @@ def get_database(request: Request) -> Database:
 
 
 def get_session(request: Request) -> Iterator[Session]:
-    with request.app.state.database.session() as session:
+    """A database session for the request; a read-only one for GET and HEAD."""
+    with request.app.state.database.session(read_only=request.method in ("GET", "HEAD")) as session:
         yield session
 
 

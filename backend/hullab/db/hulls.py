@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 from sqlalchemy import func, select
+from sqlalchemy.exc import OperationalError
 from sqlalchemy.orm import Session, defer
 
 from hullab.physics.hull.library import demo_hulls
@@ -55,7 +56,10 @@ def summary_rows(session: Session, where: object = True) -> list[tuple[HullRecor
             record.summary = hull_summary(hull_from_record(record))
         rows.append((record, record.summary))
     if session.dirty:
-        session.commit()
+        try:
+            session.commit()
+        except OperationalError:  # locked by a writer (a read-only session): store it next time
+            session.rollback()
     return rows
 
 

@@ -4,6 +4,9 @@ SQLite is configured so that the API process and a worker process can share one 
 (readers never block the writer), a busy timeout (writers wait instead of failing), and
 ``BEGIN IMMEDIATE`` so that a read-then-write transaction takes the write lock up front
 rather than failing with "database is locked" when another process committed in between.
+Read-only sessions (:meth:`Database.session` with ``read_only``: every GET of the API) begin
+deferred instead: under load, 50 readers each holding the single write lock for a whole
+request queued behind each other until they timed out.
 """
 
 from __future__ import annotations
@@ -18,6 +21,10 @@ from sqlalchemy import Engine, create_engine, event
 from sqlalchemy.orm import Session, sessionmaker
 
 SQLITE_BUSY_TIMEOUT_MS = 30_000
+#: Execution option marking the connections of read-only sessions.
+READ_ONLY = "hullab_read_only"
+#: SQLite connections are cheap: as many as the API's worker threads, so none waits for one.
+SQLITE_POOL_SIZE, SQLITE_POOL_OVERFLOW = 20, 40
 MIGRATIONS_DIR = Path(__file__).with_name("migrations")
 
 
@@ -28,10 +35,14 @@ class Database:
         self.url = url
         self.engine = _create_engine(url)
         self.sessionmaker = sessionmaker(self.engine, expire_on_commit=False)
+        self._readers = sessionmaker(self.engine.execution_options(**{READ_ONLY: True}), expire_on_commit=False)
 
     @contextmanager
-    def session(self) -> Iterator[Session]:
-        with self.sessionmaker() as session:
+    def session(self, read_only: bool = False) -> Iterator[Session]:
+        """A session; ``read_only`` ones take no write lock up front (SQLite), so they never
+        queue behind each other. A write in one is still possible, but may find the database
+        locked by another writer."""
+        with (self._readers if read_only else self.sessionmaker)() as session:
             yield session
 
     def init_schema(self) -> None:
@@ -45,7 +56,9 @@ class Database:
 def _create_engine(url: str) -> Engine:
     if not url.startswith("sqlite"):
         return create_engine(url, pool_pre_ping=True)
-    engine = create_engine(url, connect_args={"check_same_thread": False})
+    memory = url.endswith(":memory:") or url == "sqlite://"
+    pool = {} if memory else {"pool_size": SQLITE_POOL_SIZE, "max_overflow": SQLITE_POOL_OVERFLOW}
+    engine = create_engine(url, connect_args={"check_same_thread": False}, **pool)
 
     @event.listens_for(engine, "connect")
     def _configure_sqlite(dbapi_connection, _record) -> None:
@@ -60,7 +73,8 @@ def _create_engine(url: str) -> Engine:
 
     @event.listens_for(engine, "begin")
     def _begin_immediate(connection) -> None:
-        connection.exec_driver_sql("BEGIN IMMEDIATE")
+        read_only = connection.get_execution_options().get(READ_ONLY, False)
+        connection.exec_driver_sql("BEGIN" if read_only else "BEGIN IMMEDIATE")
 
     return engine
 

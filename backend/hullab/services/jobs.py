@@ -87,14 +87,22 @@ def result_csv(job: Job) -> str:
     return result_to_csv(job.kind, job.result or {})
 
 
+_KINDS_DOCUMENT: dict[tuple, dict] = {}
+
+
 def kinds() -> dict:
-    """Registered job kinds with the JSON Schema of their params and of their result."""
-    return {"kinds": [
-        {"name": k.name, "title": k.title, "params_schema": k.params_model.model_json_schema(),
-         "result_schema": k.result_model.model_json_schema() if k.result_model is not None else None,
-         "result_model": k.result_model.__name__ if k.result_model is not None else None}
-        for k in sorted(load_kinds().values(), key=lambda k: k.name)
-    ]}
+    """Registered job kinds with the JSON Schema of their params and of their result; built once
+    per set of registered kinds (building the schemas took ~60 ms a request)."""
+    registered = sorted(load_kinds().values(), key=lambda k: k.name)
+    key = tuple((k.name, id(k)) for k in registered)
+    if key not in _KINDS_DOCUMENT:
+        _KINDS_DOCUMENT.clear()
+        _KINDS_DOCUMENT[key] = {"kinds": [
+            {"name": k.name, "title": k.title, "params_schema": k.params_model.model_json_schema(),
+             "result_schema": k.result_model.model_json_schema() if k.result_model is not None else None,
+             "result_model": k.result_model.__name__ if k.result_model is not None else None}
+            for k in registered]}
+    return _KINDS_DOCUMENT[key]
 
 
 def result_models() -> list:

@@ -91,10 +91,12 @@ def study_view(session: Session, study: Study, *, with_measurement: bool = True)
 def study_summary(session: Session, study: Study) -> dict[str, Any]:
     """A list entry: the study without data, with its latest iteration's state and error."""
     latest = latest_iteration(session, study.id)
-    job = session.get(Job, latest.job_id) if latest is not None else None
+    # Only the columns shown: a job's params and a hull's geometry are large and not needed here.
+    job = session.execute(select(Job.status, Job.result).where(Job.id == latest.job_id)).one_or_none() \
+        if latest is not None else None
     metrics = (job.result or {}).get("metrics") if job is not None and job.status == JobStatus.succeeded.value else None
-    hull = session.get(HullRecord, study.hull_id)
-    return {"id": study.id, "name": study.name, "hull_id": study.hull_id, "hull_name": hull.name if hull else None,
+    hull_name = session.scalar(select(HullRecord.name).where(HullRecord.id == study.hull_id))
+    return {"id": study.id, "name": study.name, "hull_id": study.hull_id, "hull_name": hull_name,
             "kind": study.kind, "created_at": as_utc(study.created_at),
             "measurement_summary": _measurement_summary(study.kind, [r["measurement"] for r in study_records(study)]),
             "record_labels": [r["label"] for r in study_records(study)],
