@@ -124,5 +124,5 @@ _PROBLEM_SCHEMA = {
 PROBLEM_RESPONSES = {
     status: {"description": HTTPStatus(status).phrase,
              "content": {PROBLEM_JSON: {"schema": _PROBLEM_SCHEMA}}}
-    for status in (400, 404, 413, 422, 500)
+    for status in (400, 401, 403, 404, 409, 413, 415, 422, 500, 503)
 }
