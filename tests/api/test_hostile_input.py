@@ -210,3 +210,25 @@ def test_the_library_list_reads_stored_summaries_not_geometry(big_upload_client)
     p = listed[0]["particulars"]
     assert (p["length_m"], p["breadth_m"], p["depth_m"]) == (10.0, 2.0, 1.0)
     assert listed[0]["metadata"]["generator"] == "box"
+
+
+@pytest.mark.parametrize("kind", ["gz", "rao", "roll_decay", "msi", "sgisc_parametric_roll"])
+@pytest.mark.parametrize("field, value", [("KG_m", 1e300), ("KG_m", -1e300), ("draft_m", 1e-300),
+                                          ("kxx_m", 1e300), ("kyy_m", 1e300), ("LCG_m", 1e15)])
+def test_loading_values_no_hull_can_have_are_refused_at_submit(client, stored_hull_id, kind, field, value):
+    """A KG of 1e300 m or a draft of 1e-300 m was accepted and failed in the worker with
+    "OverflowError: (34, 'Numerical result out of range')" (or answered 500 at submit): now a
+    422 naming params.loading.<field> with the hull's dimensions, before anything is stored."""
+    loading = {"draft_m": 0.5, "KG_m": 0.5, "kxx_m": 0.7, "kyy_m": 2.5, field: value}
+    params = {"hull_id": stored_hull_id, "loading": loading, "speed_mps": 1.0, "heading_deg": 180,
+              "speeds_mps": [1.0], "headings_deg": [180], "omegas_radps": [1.0],
+              "sea": {"spectrum": "jonswap", "Hs_m": 0.5, "Tp_s": 4.0}, "points": [{"x_m": 5, "y_m": 0, "z_m": 1}]}
+    schema = next(k for k in client.get("/api/v1/kinds").json()["kinds"] if k["name"] == kind)["params_schema"]
+    params = {k: v for k, v in params.items() if k in schema["properties"]}
+    if kind == "msi":
+        params.pop("omegas_radps")  # its own default grid (a spectrum needs 8 or more)
+    before = client.get("/api/v1/jobs").json()
+    r = client.post("/api/v1/jobs", json={"kind": kind, "params": params})
+    body = assert_problem(r, 422, f"params.loading.{field}")
+    assert "this hull" in body["detail"] and "Traceback" not in body["detail"]
+    assert client.get("/api/v1/jobs").json() == before

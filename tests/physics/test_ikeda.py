@@ -121,3 +121,16 @@ def test_nondimensional_and_validity(ship):
         warnings.simplefilter("ignore")
         hi = ik.ikeda_damping(hull, Loading(KG_m=9.5 + 1.6 * 9.5, draft_m=9.5, kxx_m=10.0), [0.3], PHI)
     assert any("OG/d" in m for m in hi.warnings)
+
+
+def test_eddy_speed_factor_is_finite_at_every_speed():
+    """Ikeda's B_E/B_E0 = K^2/(K^2 + 1), K = 0.04 w L/U (as 1/(1 + (U/0.04 w L)^2)): 1 at U = 0
+    and in the limit U -> 0 (U = 1e-300 gave inf/inf = NaN, which then refused the damping), 0 at
+    w = 0 with way on, and 1/2 where 0.04 w L = U; exact to 1e-12."""
+    from hullab.physics.roll.ikeda import eddy_speed_factor
+
+    w, L = np.array([0.0, 0.5, 1.0]), 20.0
+    np.testing.assert_allclose(eddy_speed_factor(w, 0.0, L), [1.0, 1.0, 1.0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(eddy_speed_factor(w[1:], 1e-300, L), [1.0, 1.0], rtol=0, atol=1e-12)
+    assert eddy_speed_factor(np.array([0.0]), 2.0, L)[0] == 0.0
+    assert eddy_speed_factor(np.array([1.0]), 0.04 * 1.0 * L, L)[0] == pytest.approx(0.5, abs=1e-12)

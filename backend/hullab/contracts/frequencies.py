@@ -10,7 +10,8 @@ from pydantic import BaseModel, Field, model_validator
 from ..physics.seakeeping.deck_msi import MAX_OMEGAS
 from .base import STRICT, invalid
 
-PositiveFloat = Annotated[float, Field(gt=0)]
+#: A wave frequency [rad/s]: 100 rad/s is a 6 mm deep-water wave, past any ship's response.
+Omega = Annotated[float, Field(gt=0, le=100, description="wave frequency [rad/s]")]
 Speed = Annotated[float, Field(ge=0, le=100, description="ship speed [m/s]")]
 Heading = Annotated[float, Field(ge=0, le=360, description="wave heading [deg], 180 head seas")]
 
@@ -19,8 +20,8 @@ class OmegaRange(BaseModel):
     """``n`` equally spaced wave frequencies from ``min`` to ``max`` [rad/s]."""
 
     model_config = STRICT
-    min: float = Field(..., gt=0, description="lowest wave frequency [rad/s]")
-    max: float = Field(..., gt=0, description="highest wave frequency [rad/s]")
+    min: float = Field(..., gt=0, le=100, description="lowest wave frequency [rad/s]")
+    max: float = Field(..., gt=0, le=100, description="highest wave frequency [rad/s]")
     n: int = Field(..., ge=2, le=MAX_OMEGAS, description="number of frequencies")
 
     @model_validator(mode="after")
@@ -37,7 +38,7 @@ class FrequencyFields(BaseModel):
     """``omegas_radps`` or ``omega_range`` (exactly one where the kind requires frequencies)."""
 
     model_config = STRICT
-    omegas_radps: list[PositiveFloat] | None = Field(
+    omegas_radps: list[Omega] | None = Field(
         None, min_length=1, max_length=MAX_OMEGAS, description="wave frequencies [rad/s], increasing")
     omega_range: OmegaRange | None = None
 

@@ -45,6 +45,31 @@ class LoadingParams(BaseModel):
                        water=self.water or water, free_surface_m=self.free_surface_m)
 
 
+def bound_problems(hull: Hull, p: LoadingParams) -> list[tuple[str, str]]:
+    """``[(loc, reason)]`` for values no loading of this hull can have (checked for every kind
+    at submit): a KG of 1e300 m or a draft of 1e-300 m overflowed the physics in the worker."""
+    L, B, D = hull.length, 2.0 * hull.max_half_breadth, hull.depth
+    x0, x1 = float(hull.x[0]), float(hull.x[-1])
+    limits = {"draft_m": (1e-3 * D, None, "a thousandth of the depth"),
+              "KG_m": (-D, 10.0 * D, "-D to 10 D"),
+              "free_surface_m": (None, 10.0 * D, "10 D"),
+              "LCG_m": (x0 - L, x1 + L, "one length beyond either end"),
+              "TCG_m": (-B, B, "-B to B"),
+              "kxx_m": (None, 2.0 * max(L, B), "2 max(L, B)"),
+              "kyy_m": (None, 2.0 * max(L, B), "2 max(L, B)"),
+              "displacement_kg": (None, 100.0 * 1025.0 * L * B * D, "100 rho L B D")}
+    problems = []
+    for name, (low, high, what) in limits.items():
+        value = getattr(p, name, None)
+        if value is None or ((low is None or value >= low) and (high is None or value <= high)):
+            continue
+        unit = "kg" if name.endswith("_kg") else "m"
+        span = f"{'' if low is None else f'{low:.4g}'} to {'' if high is None else f'{high:.4g}'}".strip()
+        problems.append((f"loading.{name}", f"{value:.4g} {unit} is not a loading of this hull "
+                                            f"(L {L:.4g} m, B {B:.4g} m, D {D:.4g} m): allowed {span} {unit} ({what})"))
+    return problems
+
+
 def floating_problems(hull: Hull, loading: Loading) -> list[tuple[str, str]]:
     """``[(loc, reason)]`` when the loading does not float the hull upright (milliseconds of work)."""
     try:

@@ -17,9 +17,9 @@ class SeaParams(BaseModel):
     model_config = STRICT
     spectrum: Literal["jonswap", "pm", "ittc", "bretschneider"]
     Hs_m: float = Field(..., gt=0, le=30, description="significant wave height [m]")
-    Tp_s: float | None = Field(None, gt=0, le=60, description="peak period [s]")
-    Tz_s: float | None = Field(None, gt=0, le=60, description="zero-crossing period [s]")
-    T1_s: float | None = Field(None, gt=0, le=60, description="mean period 2 pi m0/m1 [s]")
+    Tp_s: float | None = Field(None, ge=0.1, le=60, description="peak period [s]")
+    Tz_s: float | None = Field(None, ge=0.1, le=60, description="zero-crossing period [s]")
+    T1_s: float | None = Field(None, ge=0.1, le=60, description="mean period 2 pi m0/m1 [s]")
     gamma: float | Literal["dnv"] | None = Field(
         None, description="JONSWAP peak shape (>= 1, default 3.3) or 'dnv' (from Tp/sqrt(Hs))")
     sigma_a: float | None = Field(None, gt=0, lt=1, description="JONSWAP spectral width below the peak")

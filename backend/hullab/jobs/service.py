@@ -32,6 +32,7 @@ from hullab.db.base import utcnow
 from hullab.db.hulls import hull_from_record
 from hullab.contracts.base import MAX_ID
 from hullab.contracts.jsonsafe import sha256_hex, to_jsonable
+from hullab.contracts.loading import LoadingParams, bound_problems
 from hullab.db.models import HullRecord, Job, JobPart, JobStatus, PartStatus
 from hullab.physics.hull.types import Hull
 
@@ -113,6 +114,14 @@ def _hull_location(params: object, hull_id: int, path: str = "params") -> str:
     return path
 
 
+def _loading_bounds(params: pydantic.BaseModel, hulls: dict[int, Hull]) -> list[tuple[str, str]]:
+    """Every kind with ``hull_id`` and ``loading``: values no loading of that hull can have."""
+    loading, hull_id = getattr(params, "loading", None), getattr(params, "hull_id", None)
+    if isinstance(loading, LoadingParams) and hull_id in hulls:
+        return bound_problems(hulls[hull_id], loading)
+    return []
+
+
 def params_hash(kind_name: str, canonical_params: dict, hull_hashes: dict[int, str]) -> str:
     """Identity of a computation. Hull content hashes are included so that a hull deleted and
     re-created under a reused id (or edited) never picks up a stale result."""
@@ -140,12 +149,17 @@ def submit(session: Session, kind_name: str, params: object, enqueue: Callable[[
             hull_hashes[hull_id] = record.content_hash
     if missing:
         raise JobInputError(missing, title="Unknown hull")
-    if kind.check is not None:
-        hulls = {i: hull_from_record(session.get(HullRecord, i)) for i in hull_hashes}
-        problems = kind.check(validated, hulls)
-        if problems:
-            raise JobInputError([(f"params.{loc}", msg) for loc, msg in problems],
-                                title="Invalid job parameters")
+    hulls = {i: hull_from_record(session.get(HullRecord, i)) for i in hull_hashes}
+    problems = _loading_bounds(validated, hulls)
+    if not problems and kind.check is not None:
+        try:
+            problems = kind.check(validated, hulls)
+        except (ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:
+            # A check's numerics on an extreme input: still the request's fault, said plainly.
+            problems = [("", describe_failure(exc))]
+    if problems:
+        raise JobInputError([(f"params.{loc}".rstrip("."), msg) for loc, msg in problems],
+                            title="Invalid job parameters")
 
     digest = params_hash(kind.name, canonical, hull_hashes)
     previous = session.scalars(

@@ -34,7 +34,7 @@ class GZParams(BaseModel):
         None, min_length=2, max_length=721, description="heels [deg]; default 0..heel_max_deg"
     )
     heel_max_deg: float = Field(90.0, gt=0, le=180)
-    heel_step_deg: float = Field(1.0, gt=0, le=30)
+    heel_step_deg: float = Field(1.0, ge=0.25, le=30)
     trim: Literal["free", "fixed"] = "free"
     wave: WaveParams | None = None
     attitude: AttitudeParams | None = None

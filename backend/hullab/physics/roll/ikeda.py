@@ -121,8 +121,11 @@ def eddy_speed_factor(omega, speed, L):
     w = np.asarray(omega, dtype=float)
     if speed <= 0:
         return np.ones_like(w)
-    k2 = (0.04 * w * L / speed) ** 2
-    return k2 / (k2 + 1.0)
+    # As 1 / (1 + (U / 0.04 w L)^2): the same value, finite for every U (K^2 overflowed to
+    # inf/inf at U ~ 1e-300); w = 0 gives 0 (K = 0).
+    with np.errstate(divide="ignore"):
+        r = speed / (0.04 * w * L)
+    return 1.0 / (1.0 + r * r)
 
 
 def wave_speed_factor(omega, speed, d, g=G):
