@@ -7,6 +7,7 @@ inside it, which is the embedded single-machine mode. Deployment sets ``HULLAB_D
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from pydantic import model_validator
@@ -16,6 +17,17 @@ import hullab
 
 #: The repository's static dashboard, found relative to the (editable-installed) package.
 DEFAULT_FRONTEND_DIR = Path(hullab.__file__).resolve().parents[2] / "frontend"
+
+
+def seconds_from_env(name: str, default: float) -> float:
+    """A positive number of seconds from environment variable ``name``; ``default`` if it is
+    unset, not a number or not positive (for code that runs where no Settings object is at hand:
+    the broker transport, a job's lease)."""
+    try:
+        value = float(os.environ.get(name, default))
+    except ValueError:
+        return default
+    return value if value > 0 and value == value and value != float("inf") else default
 
 
 class Settings(BaseSettings):

@@ -35,14 +35,6 @@ from tests.api.test_postgres_redis import postgres_url, redis_url  # noqa: F401 
 KIND = "test_sum_squares"
 
 
-@pytest.fixture
-def db(tmp_path):
-    database = Database(f"sqlite:///{tmp_path / 'jobs.sqlite'}")
-    database.init_schema()
-    yield database
-    database.dispose()
-
-
 @pytest.fixture(autouse=True)
 def _fresh_counters():
     COMBINE_CALLS.clear()

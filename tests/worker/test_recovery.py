@@ -13,25 +13,15 @@ import threading
 import time
 from datetime import timedelta
 
-import pytest
 from sqlalchemy import update
 
 from hullab.db.base import utcnow
 from hullab.db.models import Job, JobPart
-from hullab.db.session import Database
 from hullab.jobs import recovery, service
 from hullab.jobs.lease import MAX_ATTEMPTS, stale_after_s
 from tests import jobkinds_for_tests  # noqa: F401  (registers "sleep_test")
 from tests.fanout_kind_for_tests import expected_sum
 from tests.worker.test_fanout import fan_out, job_row, part_rows
-
-
-@pytest.fixture
-def db(tmp_path):
-    database = Database(f"sqlite:///{tmp_path / 'jobs.sqlite'}")
-    database.init_schema()
-    yield database
-    database.dispose()
 
 
 def _submit(db, kind="sleep_test", **params) -> str:

@@ -13,7 +13,6 @@ stops at its next progress report.
 from __future__ import annotations
 
 import logging
-import os
 import threading
 import uuid
 from datetime import datetime, timedelta
@@ -21,6 +20,7 @@ from datetime import datetime, timedelta
 from sqlalchemy import update
 from sqlalchemy.orm import sessionmaker
 
+from hullab.config import seconds_from_env
 from hullab.db.base import utcnow
 from hullab.db.models import Job, JobPart
 
@@ -36,12 +36,9 @@ DEFAULT_STALE_S = 20.0
 
 
 def stale_after_s() -> float:
-    """Seconds without a beat before a run counts as dead (``HULLAB_JOB_LEASE_S``, default 20)."""
-    try:
-        value = float(os.environ.get(STALE_ENV, DEFAULT_STALE_S))
-    except ValueError:
-        return DEFAULT_STALE_S
-    return max(value, 2.5 * BEAT_S) if value > 0 else DEFAULT_STALE_S
+    """Seconds without a beat before a run counts as dead (``HULLAB_JOB_LEASE_S``, default 20;
+    never under 2.5 beats, so one late beat is not a death)."""
+    return max(seconds_from_env(STALE_ENV, DEFAULT_STALE_S), 2.5 * BEAT_S)
 
 
 def stale_before() -> datetime:

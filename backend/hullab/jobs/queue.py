@@ -7,12 +7,11 @@ re-execution harmless.
 
 from __future__ import annotations
 
-import os
 from typing import Any
 
 from celery import Celery
 
-from hullab.config import Settings
+from hullab.config import Settings, seconds_from_env
 
 RUN_JOB_TASK = "hullab.run_job"
 #: One part of a fanned-out job; sent by workers (a job's fan-out) and by recovery.
@@ -25,11 +24,7 @@ DEFAULT_VISIBILITY_TIMEOUT_S = 60.0
 
 
 def visibility_timeout_s() -> float:
-    try:
-        value = float(os.environ.get(VISIBILITY_ENV, DEFAULT_VISIBILITY_TIMEOUT_S))
-    except ValueError:
-        return DEFAULT_VISIBILITY_TIMEOUT_S
-    return value if value > 0 else DEFAULT_VISIBILITY_TIMEOUT_S
+    return seconds_from_env(VISIBILITY_ENV, DEFAULT_VISIBILITY_TIMEOUT_S)
 SQLA_PREFIX = "sqla+"
 
 

@@ -17,6 +17,7 @@ Tweaks the stock transport cannot take as options (it forwards every transport o
 from __future__ import annotations
 
 import datetime
+import threading
 
 from kombu.transport.sqlalchemy import Channel as _SqlaChannel
 from kombu.transport.sqlalchemy import Transport as _SqlaTransport
@@ -34,6 +35,11 @@ class Channel(_SqlaChannel):
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         self._taken: dict[str, int] = {}  # delivery tag -> message row, until acknowledged
+        # Rows to delete, queued by whichever thread acknowledges (Celery acks from the pool's
+        # result thread) and deleted by the polling thread in its next _get: the channel's
+        # session is not thread-safe (used from two threads it broke the broker connection).
+        self._done: list[int] = []
+        self._done_lock = threading.Lock()
 
     def _engine_from_config(self):
         engine = super()._engine_from_config()
@@ -52,6 +58,10 @@ class Channel(_SqlaChannel):
         if self.session.bind.name == "sqlite":
             self.session.execute(text("BEGIN IMMEDIATE TRANSACTION"))
         try:
+            with self._done_lock:
+                done, self._done = self._done, []
+            if done:
+                self.session.query(message).filter(message.id.in_(done)).delete(synchronize_session=False)
             # The model stamps ``timestamp`` (sent_at) with local time when a message is hidden.
             expired = datetime.datetime.now() - datetime.timedelta(seconds=visibility_timeout_s())
             msg = self.session.query(message).with_for_update() \
@@ -64,16 +74,18 @@ class Channel(_SqlaChannel):
             payload = loads(bytes_to_str(msg.payload))
             tag = (payload.get("properties") or {}).get("delivery_tag")
             if tag:
-                self._taken[tag] = msg.id
+                with self._done_lock:
+                    self._taken[tag] = msg.id
             return payload
         finally:
             self.session.commit()
 
     def _forget(self, delivery_tag) -> None:
-        row = self._taken.pop(delivery_tag, None)
-        if row is not None:
-            self.session.query(self.message_cls).filter(self.message_cls.id == row).delete()
-            self.session.commit()
+        """Delete the taken message with the next poll (from any thread)."""
+        with self._done_lock:
+            row = self._taken.pop(delivery_tag, None)
+            if row is not None:
+                self._done.append(row)
 
     def basic_ack(self, delivery_tag, multiple=False):
         super().basic_ack(delivery_tag, multiple)
