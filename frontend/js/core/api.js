@@ -139,6 +139,7 @@ export const api = {
   hydrostatics: (id, query) => request("GET", `/hulls/${encodeURIComponent(id)}/hydrostatics`, { query }),
   submitJob: (body) => request("POST", "/jobs", { json: body }),
   getJob: (id, opts) => request("GET", `/jobs/${encodeURIComponent(id)}`, opts),
+  cancelJob: (id) => request("POST", `/jobs/${encodeURIComponent(id)}/cancel`),
   /** Frequencies of a regular wave met at a speed and heading (and the speed for an omega_e/omega_phi). */
   regularWave: (q, opts) => request("GET", `/waves/regular?${new URLSearchParams(Object.entries(q).filter(([, v]) => v !== null && v !== undefined)).toString()}`, opts),
   jobCsvUrl: (id) => `${API}/jobs/${encodeURIComponent(id)}/result.csv`,

@@ -61,7 +61,8 @@ export function jobRunner({ ctx, form, results, progress, route, render, onError
     if (!state.alive) return;
     const jobId = resp.job_id ?? resp.id;
     ctx.replaceHash(`${route}/${encodeURIComponent(jobId)}`);
-    progress.show(resp.status || "queued", 0, resp.reused ? "Identical parameters: reusing the stored result." : "Waiting for the worker…");
+    const waiting = resp.warning || "Waiting for the worker…"; // e.g. no worker is running yet
+    progress.show(resp.status || "queued", 0, resp.reused ? "Identical parameters: reusing the stored result." : waiting);
     poll(jobId, !!resp.reused);
   }
 
@@ -70,6 +71,7 @@ export function jobRunner({ ctx, form, results, progress, route, render, onError
     const run = { alive: true, aborts: new Set(), timers: new Set() };
     state.run = run;
     let filled = !fill;
+    if (progress.setCancel) progress.setCancel(() => api.cancelJob(jobId));
     const job = await pollJob(jobId, progress, run, {
       pollMs,
       onTick: (j) => {
@@ -77,6 +79,7 @@ export function jobRunner({ ctx, form, results, progress, route, render, onError
         filled = true;
       },
     });
+    if (progress.setCancel) progress.setCancel(null);
     if (!job || !run.alive || !state.alive) return;
     state.run = null;
     form.busy(false);
@@ -136,8 +139,23 @@ export function progressBox() {
   const bar = h("div", { class: "bar" });
   const track = h("div", { class: "track", role: "progressbar", "aria-valuemin": "0", "aria-valuemax": "100", "aria-valuenow": "0" }, bar);
   const label = h("div", { class: "plabel" });
-  const el = h("section", { class: "card progress-card", id: "job-progress", hidden: true, "data-status": "" }, label, track);
+  const cancel = h("button", { type: "button", class: "btn small ghost job-cancel", hidden: true,
+    title: "Stop this job (POST /jobs/{id}/cancel): it ends as failed, nothing is stored" }, "Cancel");
+  const el = h("section", { class: "card progress-card", id: "job-progress", hidden: true, "data-status": "" }, label, track, cancel);
+  let onCancel = null;
+  cancel.addEventListener("click", async () => {
+    if (!onCancel) return;
+    cancel.disabled = true;
+    try {
+      await onCancel();
+    } catch (e) {
+      label.append(h("span", { class: "muted" }, ` — cannot cancel: ${e.detail || e.message}`));
+    } finally {
+      cancel.disabled = false;
+    }
+  });
   const set = (status, frac, msg) => {
+    cancel.hidden = !onCancel || !(status === "queued" || status === "running");
     const pct = Math.round(100 * Math.max(0, Math.min(1, isNum(frac) ? frac : 0)));
     el.hidden = false;
     el.dataset.status = status || "";
@@ -151,6 +169,11 @@ export function progressBox() {
     done: (msg) => set("succeeded", 1, msg),
     fail: (msg) => set("failed", 1, msg),
     hide: () => (el.hidden = true),
+    /** While a job is followed: a function that cancels it (null: no Cancel button). */
+    setCancel: (fn) => {
+      onCancel = fn;
+      cancel.hidden = !fn;
+    },
   };
 }
 
