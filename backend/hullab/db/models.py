@@ -53,6 +53,7 @@ class Job(Base):
     __table_args__ = (
         Index("ix_jobs_params_hash_status", "params_hash", "status"),
         Index("ix_jobs_kind_created_at", "kind", "created_at"),
+        Index("ix_jobs_status", "status"),  # recovery looks for running jobs with every heartbeat
     )
 
     id: Mapped[str] = mapped_column(String(36), primary_key=True, default=lambda: str(uuid.uuid4()))

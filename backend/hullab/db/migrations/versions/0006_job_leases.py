@@ -18,11 +18,13 @@ TABLES = ("jobs", "job_parts")
 def upgrade() -> None:
     for table in TABLES:
         op.add_column(table, sa.Column("claim", sa.String(36), nullable=True))
-        op.add_column(table, sa.Column("heartbeat_at", sa.DateTime(), nullable=True))
+        op.add_column(table, sa.Column("heartbeat_at", sa.DateTime(timezone=True), nullable=True))
         op.add_column(table, sa.Column("attempts", sa.Integer(), nullable=False, server_default="0"))
+    op.create_index("ix_jobs_status", "jobs", ["status"])  # recovery runs with every heartbeat
 
 
 def downgrade() -> None:
+    op.drop_index("ix_jobs_status", "jobs")
     for table in TABLES:
         with op.batch_alter_table(table) as batch:
             for column in ("attempts", "heartbeat_at", "claim"):
