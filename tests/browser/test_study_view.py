@@ -383,9 +383,11 @@ def test_measure_apart_makes_a_study_that_holds_the_value(page, base_url):
 
     page.fill(cda, "0.0206")
     page.click("#st-measure-create")
-    page.wait_for_function("(id) => location.hash.startsWith('#/studies/') && location.hash !== `#/studies/${id}`",
-                           arg=first, timeout=30_000)
+    # the new study's page: another study id (an iteration index after the first's id is not it)
+    page.wait_for_function("(id) => { const m = /^#\\/studies\\/(\\d+)/.exec(location.hash);"
+                           " return m !== null && Number(m[1]) !== id; }", arg=first, timeout=30_000)
     made = api(base_url, "/studies")["studies"][0]
+    assert page.evaluate("() => location.hash").startswith(f"#/studies/{made['id']}")
     copy = api(base_url, f"/studies/{made['id']}")
     assert copy["conditions"]["measured_effects"] == {"resistance.air_drag": {"cda_m2": 0.0206}}
     assert copy["measurement"] == api(base_url, f"/studies/{first}")["measurement"]
