@@ -34,16 +34,11 @@ from fanout import REPO_ROOT, worker_processes  # noqa: E402
 
 from hullab.config import Settings  # noqa: E402
 
+sys.path.insert(0, str(REPO_ROOT))
+from tests.live_server import free_port  # noqa: E402
+
 READ_SHARE = 0.85
 DRAIN_S = 60.0
-
-
-def _free_port() -> int:
-    import socket
-
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def _start_api(settings: Settings, port: int, log: Path) -> subprocess.Popen:
@@ -108,7 +103,7 @@ def run(stack: str, workers: int, clients: int, seconds: float, tmp: Path, urls:
     extra = {"database_url": urls["postgres"], "broker_url": urls["redis"]} if stack == "redis" else {}
     settings = Settings(data_dir=data, seed_demo_hulls=True, **extra)
     settings.ensure_data_dir()
-    port = _free_port()
+    port = free_port()
     api = _start_api(settings, port, data / "api.log")
     base = f"http://127.0.0.1:{port}/api/v1"
     try:
