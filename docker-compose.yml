@@ -46,7 +46,10 @@ services:
   api:
     build: .
     image: hullab:latest
-    environment: *hullab-env
+    environment:
+      <<: *hullab-env
+      # API processes on the one port (one Python process serves ~150 requests/s).
+      HULLAB_API_PROCESSES: "${HULLAB_API_PROCESSES:-2}"
     # Migrate first (alembic upgrade head), then serve; workers never touch the schema.
     command: ["sh", "-c", "hullab db upgrade && exec hullab api --host 0.0.0.0 --port 8000"]
     ports:

@@ -38,13 +38,15 @@ sys.path.insert(0, str(REPO_ROOT))
 from tests.live_server import free_port  # noqa: E402
 
 READ_SHARE = 0.85
+READ_PATHS = ["/hulls", "/hulls/{hull}", "/jobs?limit=20", "/studies", "/health", "/jobs/{job}"]
 DRAIN_S = 60.0
 
 
-def _start_api(settings: Settings, port: int, log: Path) -> subprocess.Popen:
+def _start_api(settings: Settings, port: int, log: Path, processes: int = 1) -> subprocess.Popen:
     env = {**{k: v for k, v in os.environ.items() if not k.startswith("HULLAB_")}, **settings.as_env()}
     with open(log, "wb") as out:
-        api = subprocess.Popen([sys.executable, "-m", "hullab.cli", "api", "--host", "127.0.0.1", "--port", str(port)],
+        api = subprocess.Popen([sys.executable, "-m", "hullab.cli", "api", "--host", "127.0.0.1", "--port", str(port),
+                                "--processes", str(processes)],
                                env=env, stdout=out, stderr=subprocess.STDOUT, cwd=REPO_ROOT)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:
@@ -75,11 +77,13 @@ def _client(base: str, deadline: float, seed: int, hull_ids: list[int], out: dic
             started = time.perf_counter()
             try:
                 if rng.random() < READ_SHARE:
-                    path = rng.choice(["/hulls", f"/hulls/{rng.choice(hull_ids)}", "/jobs?limit=20", "/studies",
-                                       "/health"] + ([f"/jobs/{job_ids[-1]}"] if job_ids[-1] else []))
+                    label = rng.choice(READ_PATHS if job_ids[-1] else READ_PATHS[:-1])
+                    path = label.replace("{hull}", str(rng.choice(hull_ids))).replace("{job}", str(job_ids[-1]))
                     r = http.get(path)
                     ok = r.status_code == 200 or (path == "/health" and r.status_code == 503)
-                    out["reads"].append((time.perf_counter() - started) * 1000)
+                    ms = (time.perf_counter() - started) * 1000
+                    out["reads"].append(ms)
+                    out["by_path"].setdefault(label, []).append(ms)
                 else:
                     # a draft of the 3 m deep box barge no other request of any run asked for
                     key = (run_index * 1_000_003 + seed * 7919 + n) % 1_000_000
@@ -98,20 +102,20 @@ def _client(base: str, deadline: float, seed: int, hull_ids: list[int], out: dic
 
 
 def run(stack: str, workers: int, clients: int, seconds: float, tmp: Path, urls: dict[str, str],
-        run_index: int) -> dict:
+        run_index: int, api_processes: int = 1) -> dict:
     data = tmp / f"{stack}-{workers}"
     extra = {"database_url": urls["postgres"], "broker_url": urls["redis"]} if stack == "redis" else {}
     settings = Settings(data_dir=data, seed_demo_hulls=True, **extra)
     settings.ensure_data_dir()
     port = free_port()
-    api = _start_api(settings, port, data / "api.log")
+    api = _start_api(settings, port, data / "api.log", api_processes)
     base = f"http://127.0.0.1:{port}/api/v1"
     try:
         with worker_processes(settings, workers, log_dir=data / "logs"):
             hulls = httpx.get(f"{base}/hulls", timeout=10).json()["hulls"]
             box = [h["id"] for h in hulls if h["name"].startswith("Box barge")]
             hull_ids = box + [h["id"] for h in hulls if h["id"] not in box]
-            out: dict[str, list] = {"reads": [], "submits": [], "errors": [], "jobs": []}
+            out: dict = {"reads": [], "submits": [], "errors": [], "jobs": [], "by_path": {}}
             deadline = time.monotonic() + seconds
             threads = [threading.Thread(target=_client, args=(base, deadline, i, hull_ids, out, run_index)) for i in range(clients)]
             started = time.monotonic()
@@ -125,7 +129,7 @@ def run(stack: str, workers: int, clients: int, seconds: float, tmp: Path, urls:
         api.terminate()
         api.wait(30)
     return {"stack": stack, "workers": workers, "clients": clients, "reads": out["reads"],
-            "submits": out["submits"], "errors": out["errors"], "jobs": len(out["jobs"]), "done": done,
+            "submits": out["submits"], "errors": out["errors"], "by_path": out["by_path"], "jobs": len(out["jobs"]), "done": done,
             "jobs_per_s": done / elapsed}
 
 
@@ -154,20 +158,24 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--workers", type=int, nargs="+", default=[1, 2, 4])
     ap.add_argument("--stack", nargs="+", choices=["embedded", "redis"], default=["embedded"])
+    ap.add_argument("--api-processes", type=int, default=2, help="hullab api --processes (default 2)")
     ap.add_argument("--map", action="store_true", help="also time the susceptibility map on 1 and 2 workers")
     args = ap.parse_args()
-    print(f"{args.clients} clients x {args.seconds:.0f} s, {READ_SHARE:.0%} reads; latencies in ms")
+    print(f"{args.clients} clients x {args.seconds:.0f} s, {READ_SHARE:.0%} reads, {args.api_processes} API "
+          f"process(es); latencies in ms")
     print(f"{'stack':9s} {'workers':>7s} {'reads':>7s} {'p50':>6s} {'p95':>6s} {'p99':>6s} "
           f"{'submits':>7s} {'p95':>6s} {'errors':>6s} {'jobs':>5s} {'done':>5s} {'jobs/s':>6s}")
     with tempfile.TemporaryDirectory(prefix="hullab-load-") as tmp, contextlib.ExitStack() as services:
         urls = _services(Path(tmp), services) if "redis" in args.stack else {}
         runs = [(stack, workers) for stack in args.stack for workers in args.workers]
         for run_index, (stack, workers) in enumerate(runs):
-            r = run(stack, workers, args.clients, args.seconds, Path(tmp), urls, run_index)
+            r = run(stack, workers, args.clients, args.seconds, Path(tmp), urls, run_index, args.api_processes)
             print(f"{stack:9s} {workers:7d} {len(r['reads']):7d} {_percentile(r['reads'], 50):6.0f} "
                   f"{_percentile(r['reads'], 95):6.0f} {_percentile(r['reads'], 99):6.0f} {len(r['submits']):7d} "
                   f"{_percentile(r['submits'], 95):6.0f} {len(r['errors']):6d} {r['jobs']:5d} {r['done']:5d} "
                   f"{r['jobs_per_s']:6.2f}", flush=True)
+            print("          read p50/p95 by path: " + ", ".join(
+                f"{label} {_percentile(v, 50):.0f}/{_percentile(v, 95):.0f}" for label, v in sorted(r["by_path"].items())))
             for error in sorted(set(r["errors"]))[:5]:
                 print(f"          error: {error}")
     if args.map:

@@ -164,7 +164,18 @@ def api(args: argparse.Namespace) -> int:
 
     from hullab.api.main import create_app
 
-    uvicorn.run(create_app(_settings(args)), host=args.host, port=args.port, log_level="info")
+    settings = _settings(args)
+    processes = args.processes or settings.api_processes
+    app = create_app(settings)  # the schema, the demo data and the orphan recovery, once
+    if processes == 1:
+        uvicorn.run(app, host=args.host, port=args.port, log_level="info")
+        return 0
+    # uvicorn's supervisor binds the port, spawns the processes (each builds its app from the
+    # environment) and restarts any that dies.
+    app.state.database.dispose()
+    os.environ.update(settings.as_env())
+    uvicorn.run("hullab.api.main:prepared_app", factory=True, workers=processes, host=args.host,
+                port=args.port, log_level="info")
     return 0
 
 
@@ -401,6 +412,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     api_parser = commands.add_parser("api", help="only the API (workers run elsewhere)")
     add_common(api_parser, http=True)
+    api_parser.add_argument("--processes", type=int, choices=range(1, 65), metavar="N", default=None,
+                            help="API processes sharing the port (default $HULLAB_API_PROCESSES or 1)")
     api_parser.set_defaults(func=api)
 
     worker_parser = commands.add_parser("worker", help="only a Celery worker")

@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from pydantic import model_validator
+from pydantic import Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 import hullab
@@ -55,6 +55,12 @@ class Settings(BaseSettings):
     log_format: str = "text"
     frontend_dir: Path = DEFAULT_FRONTEND_DIR
     seed_demo_hulls: bool = True
+    #: ``hullab api`` processes sharing the port: one Python process serves about 150 requests/s
+    #: (it holds the GIL); two answered 50 clients twice as fast (benchmarks/load.py).
+    api_processes: int = Field(default=1, ge=1, le=64)
+    #: Threads per API process for the synchronous routes. Few: 40 (Starlette's default) only
+    #: made them wait for the GIL in turn, and lengthened the tail.
+    api_threads: int = Field(default=8, ge=1, le=256)
 
     @model_validator(mode="after")
     def _derive_urls_from_data_dir(self) -> "Settings":
@@ -93,4 +99,6 @@ class Settings(BaseSettings):
             "HULLAB_LOG_FORMAT": self.log_format,
             "HULLAB_FRONTEND_DIR": str(self.frontend_dir),
             "HULLAB_SEED_DEMO_HULLS": str(self.seed_demo_hulls).lower(),
+            "HULLAB_API_PROCESSES": str(self.api_processes),
+            "HULLAB_API_THREADS": str(self.api_threads),
         }

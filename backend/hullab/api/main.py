@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import importlib.resources
 from collections.abc import Callable
 
+import anyio.to_thread
 from fastapi import APIRouter, FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.middleware.gzip import GZipMiddleware
@@ -14,7 +16,7 @@ from fastapi.staticfiles import StaticFiles
 import hullab
 from hullab.config import Settings
 from hullab.services import jobs as job_service
-from hullab.services.runtime import job_sender, prepare_database, recover_orphans, seed_demo_studies
+from hullab.services.runtime import Database, job_sender, prepare_database, recover_orphans, seed_demo_studies
 
 from .access_guard import AccessGuard
 from .body_guard import BodyGuard
@@ -28,6 +30,7 @@ from .routes import effects, health, hulls, jobs, studies, tank, waves
 
 
 API_PREFIX = "/api/v1"
+GZIP_LEVEL = 1
 #: POST routes that take a file (multipart) or its text inline in JSON: the upload limit applies.
 UPLOAD_PATHS = frozenset(f"{API_PREFIX}{p}" for p in ("/hulls", "/studies", "/tank/regular-waves"))
 
@@ -37,23 +40,35 @@ def plotly_js_path():
     return importlib.resources.files("plotly") / "package_data" / "plotly.min.js"
 
 
+@contextlib.asynccontextmanager
+async def _lifespan(app: FastAPI):
+    anyio.to_thread.current_default_thread_limiter().total_tokens = app.state.settings.api_threads
+    yield
+
+
 def create_app(settings: Settings | None = None,
-               enqueue: Callable[[str], object] | None = None) -> FastAPI:
-    """Build the app. ``enqueue(job_id)`` publishes a job; by default to ``settings.broker_url``."""
+               enqueue: Callable[[str], object] | None = None, *, prepared: bool = False) -> FastAPI:
+    """Build the app. ``enqueue(job_id)`` publishes a job; by default to ``settings.broker_url``.
+    ``prepared``: another process already brought the schema to head, seeded the demo data and
+    recovered orphaned jobs (the processes of ``hullab api --processes N``)."""
     settings = settings or Settings()
     app = FastAPI(title="hullab", version=hullab.__version__, responses=PROBLEM_RESPONSES,
-                  default_response_class=SafeJSONResponse, docs_url=None, redoc_url=None)
+                  default_response_class=SafeJSONResponse, docs_url=None, redoc_url=None,
+                  lifespan=_lifespan)
     app.state.settings = settings
-    app.state.database = prepare_database(settings)
+    app.state.database = Database(settings.database_url) if prepared else prepare_database(settings)
     if enqueue is None:
         app.state.celery_sender, enqueue = job_sender(settings)
 
     app.state.enqueue = enqueue
-    recover_orphans(app.state.database, enqueue, getattr(app.state, "celery_sender", None))
-    if settings.seed_demo_hulls:  # after the demo hulls, once the jobs can be enqueued
-        seed_demo_studies(app.state.database, enqueue)
+    if not prepared:
+        recover_orphans(app.state.database, enqueue, getattr(app.state, "celery_sender", None))
+        if settings.seed_demo_hulls:  # after the demo hulls, once the jobs can be enqueued
+            seed_demo_studies(app.state.database, enqueue)
     install_error_handlers(app)
-    app.add_middleware(GZipMiddleware, minimum_size=1024)
+    # Level 1, not Starlette's 9: a 147 kB job list compresses in 1.4 ms instead of 8.8 ms and
+    # comes out 52 kB instead of 43 kB; under load that CPU is the API's limit.
+    app.add_middleware(GZipMiddleware, minimum_size=1024, compresslevel=GZIP_LEVEL)
     # JSON escapes every newline of an inline file: twice the file limit, and room for the form.
     app.add_middleware(BodyGuard, json_limit=settings.max_json_bytes, upload_paths=UPLOAD_PATHS,
                        upload_limit=2 * settings.max_upload_bytes + MULTIPART_OVERHEAD_BYTES)
@@ -80,3 +95,9 @@ def create_app(settings: Settings | None = None,
     # Mounted last: "/" would otherwise shadow the API.
     app.mount("/", StaticFiles(directory=frontend, html=True, check_dir=False), name="frontend")
     return app
+
+
+def prepared_app() -> FastAPI:
+    """The app of one of ``hullab api --processes N``'s processes (uvicorn's factory): settings
+    from the ``HULLAB_*`` environment, the database prepared by the parent."""
+    return create_app(Settings(), prepared=True)

@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-import json
 from typing import Any
 
 from fastapi.responses import JSONResponse
 
-from hullab.contracts.jsonsafe import to_jsonable
+from hullab.contracts.jsonsafe import dumps_bytes
 
 
 class SafeJSONResponse(JSONResponse):
     def render(self, content: Any) -> bytes:
-        return json.dumps(to_jsonable(content), allow_nan=False, ensure_ascii=False,
-                          separators=(",", ":")).encode("utf-8")
+        return dumps_bytes(content)

@@ -20,6 +20,8 @@ from pathlib import Path
 from sqlalchemy import Engine, create_engine, event
 from sqlalchemy.orm import Session, sessionmaker
 
+from hullab.contracts.jsonsafe import dumps_bytes, loads_stored
+
 SQLITE_BUSY_TIMEOUT_MS = 30_000
 #: Execution option marking the connections of read-only sessions.
 READ_ONLY = "hullab_read_only"
@@ -53,12 +55,21 @@ class Database:
         self.engine.dispose()
 
 
+def _json_text(value) -> str:
+    return dumps_bytes(value).decode("utf-8")
+
+
+#: The JSON columns (job params and results, study records) through orjson: decoding the job
+#: list's params was a third of its time with the standard library.
+JSON_CODEC = {"json_serializer": _json_text, "json_deserializer": loads_stored}
+
+
 def _create_engine(url: str) -> Engine:
     if not url.startswith("sqlite"):
-        return create_engine(url, pool_pre_ping=True)
+        return create_engine(url, pool_pre_ping=True, **JSON_CODEC)
     memory = url.endswith(":memory:") or url == "sqlite://"
     pool = {} if memory else {"pool_size": SQLITE_POOL_SIZE, "max_overflow": SQLITE_POOL_OVERFLOW}
-    engine = create_engine(url, connect_args={"check_same_thread": False}, **pool)
+    engine = create_engine(url, connect_args={"check_same_thread": False}, **pool, **JSON_CODEC)
 
     @event.listens_for(engine, "connect")
     def _configure_sqlite(dbapi_connection, _record) -> None:

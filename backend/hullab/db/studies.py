@@ -10,7 +10,7 @@ never writes these tables.
 from __future__ import annotations
 
 from sqlalchemy import delete, func, select
-from sqlalchemy.orm import Session
+from sqlalchemy.orm import Session, defer
 
 from .models import Study, StudyDiagnosis, StudyIteration
 
@@ -78,7 +78,19 @@ def study_count(session: Session) -> int:
     return session.scalar(select(func.count()).select_from(Study)) or 0
 
 
-def list_studies(session: Session, limit: int = 200, where: object = True) -> list[Study]:
-    """Newest first (those for which ``where`` holds)."""
-    return list(session.scalars(select(Study).where(where).order_by(Study.created_at.desc(), Study.id.desc())
-                                .limit(limit)))
+def list_studies(session: Session, limit: int = 200, where: object = True, kind: str | None = None) -> list[Study]:
+    """Newest first (those for which ``where`` holds, of ``kind`` if given). The measured data
+    are loaded only when read: a list rarely needs them."""
+    query = select(Study).options(defer(Study.measurement), defer(Study.records)).where(where)
+    if kind is not None:
+        query = query.where(Study.kind == kind)
+    return list(session.scalars(query.order_by(Study.created_at.desc(), Study.id.desc()).limit(limit)))
+
+
+def latest_iterations(session: Session, study_ids: list[int]) -> dict[int, StudyIteration]:
+    """Each study's newest iteration, in one query."""
+    newest = (select(StudyIteration.study_id, func.max(StudyIteration.index).label("index"))
+              .where(StudyIteration.study_id.in_(study_ids)).group_by(StudyIteration.study_id).subquery())
+    rows = session.scalars(select(StudyIteration).join(
+        newest, (StudyIteration.study_id == newest.c.study_id) & (StudyIteration.index == newest.c.index)))
+    return {row.study_id: row for row in rows}

@@ -21,7 +21,7 @@ WORKER_STALE_AFTER = timedelta(seconds=15)
 def worker_alive(database: Database) -> bool:
     """Has a worker beaten within the last 15 s? (False when the database does not answer.)"""
     try:
-        with database.session() as session:
+        with database.session(read_only=True) as session:  # no write lock: this runs with every submission
             last_beat = as_utc(session.scalar(select(func.max(WorkerHeartbeat.last_seen))))
     except Exception:
         return False
@@ -41,7 +41,7 @@ def status(database: Database, broker_check: Callable[[], None] | None = None) -
     ``degraded``; each part's state (api, database, broker, worker), the live workers and the
     last beat. ``broker_check`` raises if the broker cannot be reached (None: not checked)."""
     try:
-        with database.session() as session:
+        with database.session(read_only=True) as session:
             session.execute(text("SELECT 1"))
             last_beat = as_utc(session.scalar(select(func.max(WorkerHeartbeat.last_seen))))
             workers = _workers(session)

@@ -97,8 +97,8 @@ def view(session, study_id: int, with_measurement: bool = True) -> dict:
 
 def list_summaries(session, kind: str | None, limit: int) -> dict:
     """Studies, newest first (of one kind if given), each with its latest iteration's status and RMSE."""
-    rows = [s for s in store.list_studies(session, limit, access.visible_clause(Study)) if kind is None or s.kind == kind]
-    return {"studies": [study_views.study_summary(session, s) for s in rows]}
+    rows = store.list_studies(session, limit, access.visible_clause(Study), kind=kind)
+    return {"studies": study_views.study_summaries(session, rows)}
 
 
 def checked_conditions(kind: str, conditions: Any, synth: bool = False) -> dict:

@@ -9,7 +9,7 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from hullab.db.models import HullRecord, Job, JobStatus, Study, StudyDiagnosis, StudyIteration, as_utc
-from hullab.db.studies import iterations, latest_iteration
+from hullab.db.studies import iterations, latest_iterations
 from hullab.workbench.measurements import COLUMNS
 
 #: Fields of an iteration job's result copied into the iteration's view.
@@ -88,19 +88,46 @@ def study_view(session: Session, study: Study, *, with_measurement: bool = True)
     return view
 
 
-def study_summary(session: Session, study: Study) -> dict[str, Any]:
-    """A list entry: the study without data, with its latest iteration's state and error."""
-    latest = latest_iteration(session, study.id)
-    # Only the columns shown: a job's params and a hull's geometry are large and not needed here.
-    job = session.execute(select(Job.status, Job.result).where(Job.id == latest.job_id)).one_or_none() \
-        if latest is not None else None
-    metrics = (job.result or {}).get("metrics") if job is not None and job.status == JobStatus.succeeded.value else None
-    hull_name = session.scalar(select(HullRecord.name).where(HullRecord.id == study.hull_id))
-    return {"id": study.id, "name": study.name, "hull_id": study.hull_id, "hull_name": hull_name,
-            "kind": study.kind, "created_at": as_utc(study.created_at),
-            "measurement_summary": _measurement_summary(study.kind, [r["measurement"] for r in study_records(study)]),
-            "record_labels": [r["label"] for r in study_records(study)],
-            "iterations": latest.index + 1 if latest is not None else 0,
-            "latest": None if latest is None else {
-                "index": latest.index, "effects": list(latest.effects), "job_id": latest.job_id,
-                "status": job.status if job else None, "rmse": (metrics or {}).get("rmse")}}
+#: A study's data never change once stored, so their list summary is kept per (id, created_at):
+#: the list then never loads the measurements (hundreds of kB for a study of tank runs).
+_DATA_SUMMARIES: dict[tuple, dict[str, Any]] = {}
+_DATA_SUMMARIES_MAX = 4096
+
+
+def _data_summary(study: Study) -> dict[str, Any]:
+    key = (study.id, study.created_at)
+    if key not in _DATA_SUMMARIES:
+        if len(_DATA_SUMMARIES) >= _DATA_SUMMARIES_MAX:
+            _DATA_SUMMARIES.clear()
+        records = study_records(study)
+        _DATA_SUMMARIES[key] = {
+            "measurement_summary": _measurement_summary(study.kind, [r["measurement"] for r in records]),
+            "record_labels": [r["label"] for r in records]}
+    return _DATA_SUMMARIES[key]
+
+
+def study_summaries(session: Session, studies: list[Study]) -> list[dict[str, Any]]:
+    """List entries: each study without data, with its latest iteration's state and error. Four
+    queries for the whole list, whatever its length."""
+    latest = latest_iterations(session, [s.id for s in studies])
+    # Only the columns shown, and of a result only its metrics, extracted by the database
+    # (json_extract / ->): a job's params and a result with its curves are 100 kB and more.
+    jobs = {row.id: row for row in session.execute(
+        select(Job.id, Job.status, Job.result["metrics"].label("metrics"))
+        .where(Job.id.in_([it.job_id for it in latest.values()])))}
+    hull_names = dict(session.execute(select(HullRecord.id, HullRecord.name)
+                                      .where(HullRecord.id.in_({s.hull_id for s in studies}))).all())
+    out = []
+    for study in studies:
+        it = latest.get(study.id)
+        job = jobs.get(it.job_id) if it is not None else None
+        metrics = job.metrics if job is not None and job.status == JobStatus.succeeded.value else None
+        out.append({"id": study.id, "name": study.name, "hull_id": study.hull_id,
+                    "hull_name": hull_names.get(study.hull_id), "kind": study.kind,
+                    "created_at": as_utc(study.created_at), **_data_summary(study),
+                    "iterations": it.index + 1 if it is not None else 0,
+                    "latest": None if it is None else {
+                        "index": it.index, "effects": list(it.effects), "job_id": it.job_id,
+                        "status": job.status if job else None,
+                        "rmse": metrics.get("rmse") if isinstance(metrics, dict) else None}})
+    return out

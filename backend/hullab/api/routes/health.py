@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 import time
 
 from fastapi import APIRouter, Request, Response
@@ -29,24 +30,32 @@ BROKER_CHECK_EVERY_S = 5.0
 
 
 def _broker_check(request: Request):
-    """Connect to the broker (2 s at most), at most every 5 s (the dashboard polls health); None
-    when the app sends no messages itself (tests with an in-process queue)."""
+    """Connect to the broker (2 s at most), at most every 5 s and by one request at a time (the
+    dashboard polls health; under load 50 requests at once each opened a broker connection);
+    None when the app sends no messages itself (tests with an in-process queue)."""
     state = request.app.state
     sender = getattr(state, "celery_sender", None)
     if sender is None:
         return None
+    if not hasattr(state, "broker_check_lock"):
+        state.broker_check_lock = threading.Lock()
+    lock = state.broker_check_lock
 
     def check() -> None:
         last_at, last_error = getattr(state, "broker_checked", (-1e9, None))
-        if time.monotonic() - last_at >= BROKER_CHECK_EVERY_S:
-            try:
+        if time.monotonic() - last_at >= BROKER_CHECK_EVERY_S and lock.acquire(blocking=last_at < 0):
+            try:  # the first check of all waits for its answer; later ones use the last while one runs
                 with sender.connection_for_write() as connection:
                     connection.ensure_connection(max_retries=0, timeout=2)
                 last_error = None
             except Exception as exc:
                 last_error = exc
-            state.broker_checked = (time.monotonic(), last_error)
+            finally:
+                state.broker_checked = (time.monotonic(), last_error)
+                lock.release()
+        last_error = getattr(state, "broker_checked", (0, last_error))[1]
         if last_error is not None:
             raise last_error
 
     return check
+
