@@ -46,12 +46,14 @@ def offenders(layer: str, allowed: tuple[str, ...]) -> list[str]:
 
 @pytest.mark.parametrize("layer, allowed", [
     ("physics", ("hullab.physics",)),
+    ("design", ("hullab.design",)),
     ("workbench", ("hullab.workbench", "hullab.physics")),
-    ("contracts", ("hullab.contracts", "hullab.workbench", "hullab.physics")),
+    ("contracts", ("hullab.contracts", "hullab.workbench", "hullab.design", "hullab.physics")),
     ("db", ("hullab.db", "hullab.contracts", "hullab.physics", "hullab.config")),
-    ("jobs", ("hullab.jobs", "hullab.contracts", "hullab.db", "hullab.workbench", "hullab.physics", "hullab.config")),
+    ("jobs", ("hullab.jobs", "hullab.contracts", "hullab.db", "hullab.workbench", "hullab.design", "hullab.physics",
+              "hullab.config")),
     ("services", ("hullab.services", "hullab.contracts", "hullab.jobs", "hullab.db", "hullab.workbench",
-                  "hullab.physics", "hullab.config")),
+                  "hullab.design", "hullab.physics", "hullab.config")),
     ("api", ("hullab.api", "hullab.services", "hullab.contracts", "hullab.config")),
 ])
 def test_a_layer_imports_only_the_layers_below_it(layer, allowed):

@@ -12,7 +12,7 @@ from hullab.db.base import Base
 from hullab.db.models import Job, JobPart
 from hullab.db.session import MIGRATIONS_DIR, Database
 
-HEAD = "0007_workspaces"
+HEAD = "0008_comparisons"
 
 
 def _schema(engine) -> dict:

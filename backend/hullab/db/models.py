@@ -195,6 +195,21 @@ class StudyDiagnosis(Base):
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
 
 
+class Comparison(Base):
+    """A design comparison (issue 13): its job computes every hull's rows; the weights are the
+    designer's and may change without recomputing anything."""
+
+    __tablename__ = "comparisons"
+
+    id: Mapped[int] = mapped_column(primary_key=True)
+    name: Mapped[str] = mapped_column(String(200))
+    job_id: Mapped[str] = mapped_column(String(36), ForeignKey("jobs.id"))
+    #: {group or row id: weight}
+    weights: Mapped[dict[str, Any]]
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    workspace_id: Mapped[int | None] = mapped_column(ForeignKey("workspaces.id"), index=True)
+
+
 def as_utc(moment: datetime | None) -> datetime | None:
     """SQLite returns naive datetimes; every stored time is UTC."""
     if moment is None or moment.tzinfo is not None:

@@ -162,11 +162,7 @@ def submit(session: Session, kind_name: str, params: object, enqueue: Callable[[
                             title="Invalid job parameters")
 
     digest = params_hash(kind.name, canonical, hull_hashes)
-    previous = session.scalars(
-        select(Job).where(Job.params_hash == digest, Job.status == JobStatus.succeeded.value,
-                          Job.workspace_id.is_(None) if owner is None else Job.workspace_id == owner)
-        .order_by(Job.finished_at.desc()).limit(1)
-    ).first()
+    previous = stored_identical(session, digest, owner)
     if previous is not None:
         return Submission(previous, reused=True)
 
@@ -183,6 +179,15 @@ def submit(session: Session, kind_name: str, params: object, enqueue: Callable[[
         session.commit()
         raise QueueUnavailable(str(exc)) from exc
     return Submission(job, reused=False)
+
+
+def stored_identical(session: Session, digest: str, owner: int | None) -> Job | None:
+    """The newest succeeded job of these params (``params_hash``) that ``owner`` may reuse."""
+    return session.scalars(
+        select(Job).where(Job.params_hash == digest, Job.status == JobStatus.succeeded.value,
+                          Job.workspace_id.is_(None) if owner is None else Job.workspace_id == owner)
+        .order_by(Job.finished_at.desc()).limit(1)
+    ).first()
 
 
 def get_job(session: Session, job_id: str) -> Job | None:
@@ -214,6 +219,42 @@ class DatabaseJobContext:
                     raise InputError("hull_id", f"hull {hull_id} no longer exists")
                 self._hulls[hull_id] = hull_from_record(record)
         return self._hulls[hull_id]
+
+    def analysis(self, kind_name: str, params: dict) -> tuple[str, dict]:
+        """Another kind's result for ``params``, as a job: a stored identical one this job's
+        workspace may reuse, else computed here and stored as a succeeded job of its own (so a
+        comparison's every value names its job, and later requests reuse it). Returns
+        ``(job_id, result)``; an invalid ``params`` raises InputError naming the field."""
+        kind = find_kind(kind_name)
+        try:
+            validated = kind.params_model.model_validate(params)
+        except pydantic.ValidationError as exc:
+            first = exc.errors()[0]
+            raise InputError(".".join(map(str, first["loc"])), first["msg"]) from None
+        canonical = to_jsonable(validated.model_dump(mode="json"))
+        with self._sessions() as session:
+            owner = session.scalar(select(Job.workspace_id).where(Job.id == self._job_id))
+            hashes = {}
+            for hull_id in kind.hull_ids(validated):
+                record = session.get(HullRecord, hull_id)
+                if record is None:
+                    raise InputError("hull_id", f"hull {hull_id} no longer exists")
+                hashes[hull_id] = record.content_hash
+            digest = params_hash(kind.name, canonical, hashes)
+            previous = stored_identical(session, digest, owner)
+            if previous is not None:
+                return previous.id, previous.result
+        started = utcnow()
+        nested = PartContext(self._sessions, self._job_id, self._lease)
+        nested._hulls = self._hulls
+        result = _checked(kind, kind.run(validated, nested), f"job kind {kind.name!r} returned")
+        job_id = str(uuid.uuid4())
+        with self._sessions() as session:
+            session.add(Job(id=job_id, kind=kind.name, params=canonical, params_hash=digest, workspace_id=owner,
+                            status=JobStatus.succeeded.value, progress=1.0, message=f"computed for job {self._job_id}",
+                            celery_task_id=job_id, result=result, started_at=started, finished_at=utcnow()))
+            session.commit()
+        return job_id, result
 
     def progress(self, fraction: float, message: str = "") -> None:
         """Record progress, at most every 0.2 s: polling clients need no more, SQLite likes less.

@@ -1,0 +1,103 @@
+"""Design comparisons through the REST API (issue 13), with the in-thread Celery worker.
+
+Reference: each analysis run on its own as a job of its kind. The comparison's every value must
+equal what that job's result says (exact), and name it as its source; the second identical
+request reuses the stored comparison; new weights re-rank without recomputing, as
+``hullab.design.ranking.evaluate`` ranks those rows; a refused request names its field and
+stores nothing.
+"""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from hullab.design.ranking import evaluate, rows_of
+from hullab.physics.hull.library import v_hull
+from tests.conftest import store_hull
+
+BODY = {"loading": {"displacement_kg": 1.9, "KG_m": 0.045}, "water": "fresh", "froude_number": 1.0,
+        "headings_deg": [90, 180], "sea": {"spectrum": "jonswap", "Hs_m": 0.1, "Tp_s": 9.967},
+        "deck_points": [{"label": "bow", "x_frac": 0.9}], "weights": {"resistance": 2}}
+
+
+@pytest.fixture
+def v_hulls(database) -> list[int]:
+    return [store_hull(database, v_hull(m), "test:library") for m in ("I", "III")]
+
+
+def _finished(client, comparison_id: int, timeout_s: float = 240.0) -> dict:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        view = client.get(f"/api/v1/comparisons/{comparison_id}").json()
+        if view["job"]["status"] in ("succeeded", "failed"):
+            return view
+        time.sleep(0.3)
+    raise AssertionError(f"comparison {comparison_id} did not finish: {view['job']}")
+
+
+def test_a_comparison_of_two_v_hulls(client, v_hulls):
+    r = client.post("/api/v1/comparisons", json={"hull_ids": v_hulls, **BODY})
+    assert r.status_code == 201, r.text
+    created = r.json()
+    view = _finished(client, created["id"])
+    assert view["job"]["status"] == "succeeded", view["job"]
+    assert view["job"]["parts"]["done"] == view["job"]["parts"]["total"] == 2 * (4 + 2)  # 4 analyses + MSI x 2
+    rows = {row["criterion"]: row for row in view["rows"]}
+    assert {"gz.gz_max", "resistance.resistance", "rao.heave_peak", "msi.bow", "sgisc.parametric_roll"} <= set(rows)
+    for h in v_hulls:
+        gz = client.get(f"/api/v1/jobs/{rows['gz.gz_max']['source'][str(h)]}/result.json").json()
+        assert rows["gz.gz_max"]["values"][str(h)] == gz["derived"]["gz_max_m"]
+        assert rows["gz.angle_vanishing"]["values"][str(h)] == gz["derived"]["angle_vanishing_deg"]
+        res_job = client.get(f"/api/v1/jobs/{rows['resistance.resistance']['source'][str(h)]}").json()
+        i = res_job["result"]["speed_mps"].index(rows["resistance.resistance"]["detail"][str(h)]["speed_mps"])
+        assert rows["resistance.resistance"]["values"][str(h)] == res_job["result"]["resistance_N"][i]
+        assert res_job["result"]["froude_length"][i] == pytest.approx(1.0, rel=1e-9)
+        rao = client.get(f"/api/v1/jobs/{rows['rao.heave_peak']['source'][str(h)]}/result.json").json()
+        assert rows["rao.heave_peak"]["values"][str(h)] == max(max(x for x in r["heave"] if x is not None)
+                                                              for r in rao["responses"])
+    best = rows["resistance.resistance"]["best"]
+    assert rows["resistance.resistance"]["values"][str(best)] == min(rows["resistance.resistance"]["values"].values())
+    assert [x["hull_id"] for x in view["ranking"]] == [x["hull_id"] for x in
+                                                        evaluate(rows_of(view["rows"]), v_hulls, {"resistance": 2})["ranking"]]
+
+    again = client.post("/api/v1/comparisons", json={"hull_ids": v_hulls, **BODY}).json()
+    assert again["reused"] is True and again["job_id"] == created["job_id"]
+
+    r = client.put(f"/api/v1/comparisons/{created['id']}/weights", json={"seakeeping": 0, "gz.gz_max": 3})
+    assert r.status_code == 200, r.text
+    expected = evaluate(rows_of(view["rows"]), v_hulls, {"seakeeping": 0.0, "gz.gz_max": 3.0})
+    assert r.json()["ranking"] == expected["ranking"] and r.json()["sensitivity"] == expected["sensitivity"]
+    assert client.get(f"/api/v1/comparisons/{created['id']}").json()["stored_weights"] == {"seakeeping": 0.0,
+                                                                                           "gz.gz_max": 3.0}
+    bad = client.put(f"/api/v1/comparisons/{created['id']}/weights", json={"comfort": 1, "resistance": -2})
+    assert bad.status_code == 422 and [e["loc"] for e in bad.json()["errors"]] == ["weights.comfort", "weights.resistance"]
+
+    assert client.delete(f"/api/v1/comparisons/{created['id']}").status_code == 204
+    assert client.get(f"/api/v1/comparisons/{created['id']}").status_code == 404
+
+
+@pytest.mark.parametrize("change, loc", [
+    ({"hull_ids": [1]}, "hull_ids"),
+    ({"froude_number": None}, "speed_mps"),
+    ({"speed_mps": 2.0}, "speed_mps"),
+    ({"weights": {"looks": 1}}, "weights.looks"),
+    ({"criteria": ["gz.gz_max", "nonsense"]}, "criteria.1"),
+    ({"deck_points": [{"label": "a"}]}, "deck_points.0.x_frac"),
+    ({"headings_deg": [180, 180]}, "headings_deg"),
+])
+def test_refusals_name_the_field_and_store_nothing(client_without_worker, v_hulls, change, loc):
+    body = {k: v for k, v in {"hull_ids": v_hulls, **BODY, **change}.items() if v is not None}
+    r = client_without_worker.post("/api/v1/comparisons", json=body)
+    assert r.status_code == 422, r.text
+    assert loc in [e["loc"] for e in r.json()["errors"]], r.json()
+    assert client_without_worker.get("/api/v1/comparisons").json()["comparisons"] == []
+    assert client_without_worker.get("/api/v1/jobs").json()["jobs"] == []
+
+
+def test_unknown_hull_and_unknown_comparison(client_without_worker, v_hulls):
+    r = client_without_worker.post("/api/v1/comparisons", json={**BODY, "hull_ids": [v_hulls[0], 999_999]})
+    assert r.status_code == 422 and r.json()["errors"][0]["loc"] == "hull_ids.1"
+    assert client_without_worker.get("/api/v1/comparisons/424242").status_code == 404
+    assert client_without_worker.get("/api/v1/comparisons/99999999999999999999").status_code == 422
