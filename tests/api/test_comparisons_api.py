@@ -101,3 +101,34 @@ def test_unknown_hull_and_unknown_comparison(client_without_worker, v_hulls):
     assert r.status_code == 422 and r.json()["errors"][0]["loc"] == "hull_ids.1"
     assert client_without_worker.get("/api/v1/comparisons/424242").status_code == 404
     assert client_without_worker.get("/api/v1/comparisons/99999999999999999999").status_code == 422
+
+
+def test_the_seed_002_case_ready_made(client, database):
+    """Seed 002 Tables 3-5: the preset compares the four demo V-hulls at 1.90 kg, fresh water,
+    Fr 1.0 and the paper's lake sea; its ``reference`` sets the paper's values (converted to the
+    rows' units: Table 4's 5.36 cm is 0.0536 m) beside hullab's, every row with its source and the
+    reason they differ. Resistance is the rows' closest agreement (both Savitsky): within 35 % of
+    Table 4 on every model, the paper's deadrise being outside Savitsky's range."""
+    ids = [store_hull(database, v_hull(m), "library:demo") for m in ("I", "II", "III", "IV")]
+    assert client.get("/api/v1/comparisons/presets").json()["presets"][0]["id"] == "seed002"
+    r = client.post("/api/v1/comparisons/presets/seed002")
+    assert r.status_code == 201, r.text
+    view = _finished(client, r.json()["id"], timeout_s=400)
+    assert view["job"]["status"] == "succeeded", view["job"]
+    ref = view["reference"]
+    assert ref["paper_winner"] == ids[0]
+    by_row = {x["criterion"]: x for x in ref["rows"]}
+    assert by_row["gz.gz_max"]["paper"][str(ids[0])] == pytest.approx(0.0536, rel=1e-12)
+    assert by_row["gz.gz_max"]["published"][str(ids[2])] == "0.98 cm"
+    assert by_row["resistance.resistance"]["paper"] == {str(h): v for h, v in zip(ids, (3.34, 3.51, 4.13, 3.50))}
+    rows = {x["criterion"]: x for x in view["rows"]}
+    for row_id, entry in by_row.items():
+        assert entry["difference"] and entry["source"]
+        assert entry["ours"] == {str(h): rows[row_id]["values"][str(h)] for h in ids}
+    for h in ids:
+        ours, paper = rows["resistance.resistance"]["values"][str(h)], by_row["resistance.resistance"]["paper"][str(h)]
+        assert abs(ours / paper - 1) < 0.35, (h, ours, paper)
+        assert rows["resistance.delivered_power"]["values"][str(h)] == pytest.approx(
+            rows["resistance.effective_power"]["values"][str(h)] / 0.7, rel=1e-9)
+    assert any("deadrise" in w for w in view["warnings"])
+    assert client.post("/api/v1/comparisons/presets/nonsense").status_code == 404

@@ -206,6 +206,8 @@ class Comparison(Base):
     job_id: Mapped[str] = mapped_column(String(36), ForeignKey("jobs.id"))
     #: {group or row id: weight}
     weights: Mapped[dict[str, Any]]
+    #: The published case it reproduces (``seed002``: its values shown beside hullab's), or None.
+    reference: Mapped[str | None] = mapped_column(String(32), nullable=True)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
     workspace_id: Mapped[int | None] = mapped_column(ForeignKey("workspaces.id"), index=True)
 

@@ -51,6 +51,8 @@ CATALOG: tuple[Criterion, ...] = (
               "monohull intact criteria; the weather criterion is not evaluated"),
     Criterion("resistance.resistance", "resistance", "Resistance at the speed", "N", "lower", "resistance"),
     Criterion("resistance.effective_power", "resistance", "Effective power at the speed", "W", "lower", "resistance"),
+    Criterion("resistance.delivered_power", "resistance", "Delivered power at the speed (P_E / efficiency)", "W",
+              "lower", "resistance"),
     Criterion("resistance.trim", "resistance", "Running trim", "deg", None, "resistance",
               "shown, not scored: better neither high nor low (porpoising margin says how close to the limit)"),
     Criterion("resistance.porpoising_margin", "resistance", "Porpoising margin (critical trim − trim)", "deg",
@@ -117,6 +119,7 @@ def from_resistance(result: dict, index: int) -> dict[str, Value]:
     detail = {"speed_mps": at("speed_mps"), "froude_number": at("froude_length"), "regime": regime}
     return {"resistance.resistance": Value(at("resistance_N"), detail=detail),
             "resistance.effective_power": Value(at("effective_power_W"), detail=detail),
+            "resistance.delivered_power": Value(at("delivered_power_W"), detail=detail),
             "resistance.trim": Value(at("trim_deg"), detail=detail),
             "resistance.porpoising_margin": Value(at("porpoising_margin_deg"), detail=detail)}
 

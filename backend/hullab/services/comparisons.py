@@ -12,12 +12,16 @@ from sqlalchemy.orm import Session
 from hullab.contracts.params.comparison import ComparisonParams
 from hullab.db.models import Comparison, Job, JobStatus, as_utc
 from hullab.design.criteria import GROUPS
+from hullab.db.models import HullRecord
+from hullab.design import seed002
 from hullab.design.ranking import evaluate, rows_of
 from hullab.jobs.service import JobInputError
 
 from . import access
 from .errors import ServiceError, invalid
 from .jobs import submit_owned, view as job_view
+from .reports import comparison_report
+from .reports.render import render
 
 KIND = "comparison"
 #: A weight is a finite number from 0 to this.
@@ -29,7 +33,8 @@ def _unprefixed(errors: list[tuple[str, str]]) -> list[tuple[str, str]]:
     return [(loc.removeprefix("params.").removeprefix("params") or "body", msg) for loc, msg in errors]
 
 
-def create(session: Session, body: dict[str, Any], enqueue: Callable[[str], object]) -> dict:
+def create(session: Session, body: dict[str, Any], enqueue: Callable[[str], object],
+           reference: str | None = None) -> dict:
     """Store a comparison of ``body`` (ComparisonParams' fields) and queue its job (or reuse a
     stored identical one). Returns ``id``, ``job_id`` and the job's status."""
     try:
@@ -38,7 +43,8 @@ def create(session: Session, body: dict[str, Any], enqueue: Callable[[str], obje
         raise invalid(_unprefixed(exc.errors), "Invalid comparison") from None
     params = submission.job.params
     row = Comparison(name=params.get("name") or "comparison", job_id=submission.job.id,
-                     weights=dict(params.get("weights") or {}), workspace_id=access.owner_id())
+                     weights=dict(params.get("weights") or {}), workspace_id=access.owner_id(),
+                     reference=reference)
     session.add(row)
     session.commit()
     return {"id": row.id, "job_id": row.job_id, "status": submission.job.status, "reused": submission.reused}
@@ -66,7 +72,32 @@ def view(session: Session, comparison_id: int) -> dict:
         hull_ids = list(result["hull_ids"])
         out.update({k: result.get(k) for k in ("rows", "warnings", "hulls", "curves", "units")})
         out.update(evaluate(rows_of(result["rows"]), hull_ids, row.weights))
+        if row.reference == "seed002":
+            out["reference"] = seed002.reference(result["rows"], seed002.models_of(result.get("hulls") or []))
     return out
+
+
+PRESETS = {"seed002": {"title": seed002.NAME, "hulls": [seed002.HULL_NAMES[m] for m in seed002.MODELS],
+                       "description": "seed 002's four V-hulls at 1.90 kg in fresh water, Fr 1.0, its lake "
+                                      "sea; the paper's Table 3 and 4 values beside hullab's"}}
+
+
+def presets() -> dict:
+    return {"presets": [{"id": k, **v} for k, v in PRESETS.items()]}
+
+
+def create_preset(session: Session, preset: str, enqueue: Callable[[str], object]) -> dict:
+    """The ready-made comparison ``preset`` on the demo hulls (404 if they were deleted)."""
+    if preset not in PRESETS:
+        raise ServiceError(404, f"no preset {preset!r}; presets: {', '.join(PRESETS)}", title="Preset not found")
+    ids = []
+    for name in PRESETS[preset]["hulls"]:
+        hull_id = session.scalar(select(HullRecord.id).where(HullRecord.name == name, HullRecord.source == "library:demo")
+                                 .order_by(HullRecord.id).limit(1))
+        if hull_id is None:
+            raise ServiceError(404, f"the demo hull {name!r} is not in the library", title="Demo hull missing")
+        ids.append(hull_id)
+    return create(session, seed002.params(ids), enqueue, reference=preset)
 
 
 def set_weights(session: Session, comparison_id: int, weights: Any) -> dict:
@@ -111,3 +142,13 @@ def delete(session: Session, comparison_id: int) -> None:
     access.check_writable(row, f"comparison {comparison_id}")
     session.delete(row)
     session.commit()
+
+
+def report(session: Session, comparison_id: int, fmt: str) -> tuple[bytes, str]:
+    """The comparison as ``html``, ``pdf`` or ``xlsx``; 409 until its job succeeded."""
+    out = view(session, comparison_id)
+    if out["rows"] is None:
+        status = (out.get("job") or {}).get("status")
+        raise ServiceError(409, f"comparison {comparison_id} is {status}; its report exists once its job succeeded",
+                           title="Report not available")
+    return render(comparison_report.build(out), fmt)

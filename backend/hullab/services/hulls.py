@@ -32,6 +32,8 @@ from hullab.physics.seakeeping.design_sea import design_sea
 
 from . import access
 from .errors import ServiceError, invalid, validation_errors
+from .reports import hull_report, sources
+from .reports.render import render
 
 log = logging.getLogger(__name__)
 
@@ -220,3 +222,10 @@ def as_csv(columns: dict[str, list]) -> str:
 def generators() -> dict:
     """The parametric hull generators and their parameters (names, units, defaults, bounds)."""
     return {"generators": [{"kind": kind, **to_jsonable(spec)} for kind, spec in GENERATORS.items()]}
+
+
+def report(session: Session, hull_id: int, fmt: str) -> tuple[bytes, str]:
+    """The hull's report (particulars, hydrostatics, the newest result of each analysis) as
+    ``html``, ``pdf`` or ``xlsx``."""
+    out = detail(session, hull_id)
+    return render(hull_report.build(out, sources.latest_jobs(session, hull_id, list(hull_report.KINDS))), fmt)

@@ -29,6 +29,8 @@ from . import access, study_views
 from .errors import ServiceError, invalid
 from .hulls import get_record
 from .jobs import submit_owned
+from .reports import study_report
+from .reports.render import render
 
 CSV_FIELD = "measurements_csv"
 Enqueue = Callable[[str], object]
@@ -279,3 +281,9 @@ def synthesize(session: Session, request: dict, enqueue: Enqueue):
     get_record(session, request["hull_id"], "hull_id")
     checked_conditions(request["kind"], request["conditions"], synth=True)
     return _submit(session, "synth", request, enqueue)
+
+
+def report(session: Session, study_id: int, fmt: str) -> tuple[bytes, str]:
+    """The study's report (records, error history, the newest fit, the diagnoses) as ``html``,
+    ``pdf`` or ``xlsx``."""
+    return render(study_report.build(view(session, study_id)), fmt)

@@ -12,6 +12,7 @@ from hullab.contracts.params.comparison import ComparisonParams
 from hullab.services import comparisons
 
 from ..deps import SessionDep
+from ..report_routes import add_report_routes
 from ..docs import inline_schema
 
 router = APIRouter(tags=["comparisons"])
@@ -28,6 +29,19 @@ def create_comparison(body: Annotated[dict[str, Any], Body()], request: Request,
     ``criteria``, ``weights`` → 201 with ``id`` and ``job_id``. The job runs each hull's GZ,
     resistance, RAOs, MSI and SGISC level 1 as parts over the workers, reusing stored results."""
     return comparisons.create(session, body, request.app.state.enqueue)
+
+
+@router.get("/comparisons/presets")
+def list_presets() -> dict:
+    """Ready-made comparisons (``seed002``: seed 002's Models I–IV with the paper's values)."""
+    return comparisons.presets()
+
+
+@router.post("/comparisons/presets/{preset}", status_code=201)
+def create_preset(preset: Annotated[str, Path(max_length=40)], request: Request, session: SessionDep) -> dict:
+    """Create the ready-made comparison ``preset`` on the demo hulls → 201 {id, job_id}; its view
+    carries ``reference``: the published values beside hullab's, each difference explained."""
+    return comparisons.create_preset(session, preset, request.app.state.enqueue)
 
 
 @router.get("/comparisons")
@@ -54,3 +68,6 @@ def set_weights(comparison_id: ComparisonId, session: SessionDep,
 def delete_comparison(comparison_id: ComparisonId, session: SessionDep) -> Response:
     comparisons.delete(session, comparison_id)
     return Response(status_code=204)
+
+
+add_report_routes(router, "comparisons", "comparison", comparisons.report)

@@ -13,6 +13,7 @@ from hullab.contracts.hulls import GenerateHullRequest
 from hullab.services import hulls as service
 from hullab.services.errors import invalid
 
+from ..report_routes import add_report_routes
 from ..deps import DatabaseDep, SessionDep, SettingsDep
 from ..errors import Problem
 from ..uploads import check_file_size, form_text, parse_form, parse_json_object, read_body
@@ -145,3 +146,6 @@ def get_hydrostatic_table(
 def list_generators() -> dict:
     """The parametric hull generators and their parameters (names, units, defaults, bounds)."""
     return service.generators()
+
+
+add_report_routes(router, "hulls", "hull", service.report)

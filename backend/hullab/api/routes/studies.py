@@ -18,6 +18,7 @@ from hullab.services.catalog import EFFECT_COUNT, KINDS, MAX_RECORDS
 from hullab.services.errors import invalid, validation_errors
 from hullab.services.studies import CSV_FIELD
 
+from ..report_routes import add_report_routes
 from ..deps import DatabaseDep, SessionDep, SettingsDep
 from ..docs import inline_schema
 from ..errors import Problem
@@ -267,3 +268,6 @@ def synthesize_measurement(body: SynthRequest, request: Request, session: Sessio
     result holds ``csv`` and ``columns``."""
     submission = studies.synthesize(session, body.model_dump(), request.app.state.enqueue)
     return {"job_id": submission.job.id, "status": submission.job.status, "reused": submission.reused}
+
+
+add_report_routes(router, "studies", "study", studies.report)

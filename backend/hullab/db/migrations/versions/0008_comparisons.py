@@ -1,5 +1,5 @@
 """Design comparisons (issue 13): a name, the hulls and conditions (its job's params), the
-designer's weights, and the job that computes it.
+designer's weights, the job that computes it, and the published case it reproduces (``seed002``).
 
 Created 2026-12-24.
 """
@@ -18,6 +18,7 @@ def upgrade() -> None:
         sa.Column("name", sa.String(200), nullable=False),
         sa.Column("job_id", sa.String(36), sa.ForeignKey("jobs.id"), nullable=False),
         sa.Column("weights", sa.JSON(), nullable=False),
+        sa.Column("reference", sa.String(32), nullable=True),
         sa.Column("created_at", sa.DateTime(timezone=True), nullable=False),
         sa.Column("workspace_id", sa.Integer(), sa.ForeignKey("workspaces.id"), nullable=True),
     )

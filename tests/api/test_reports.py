@@ -1,0 +1,92 @@
+"""Reports and exports of a comparison (issue 13, "Reports and exports"). Reference: the API's own
+view of the same comparison. The HTML holds every criterion value as the report formats it
+(``reports.document.number``), opens with no network (no external URL, no script), and escapes
+user text; the PDF (Chromium's print) has pages whose extracted text holds the same numbers; the
+workbook has one sheet per table with units in the headers, numbers as numbers and a formula-like
+hull name as plain text.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import io
+import re
+import shutil
+import time
+
+import pytest
+from openpyxl import load_workbook
+from pypdf import PdfReader
+
+from hullab.physics.hull.library import v_hull
+from hullab.services.reports.document import number
+from tests.conftest import store_hull
+
+EVIL = "=cmd|' /C calc'!A0 <b>bold</b>"
+BODY = {"loading": {"displacement_kg": 1.9, "KG_m": 0.045}, "water": "fresh", "froude_number": 1.0,
+        "headings_deg": [180], "sea": {"spectrum": "jonswap", "Hs_m": 0.1, "Tp_s": 2.0},
+        "deck_points": [{"label": "bow", "x_frac": 0.9}]}
+
+
+@pytest.fixture
+def comparison(client, database) -> dict:
+    ids = [store_hull(database, dataclasses.replace(v_hull("I"), name=EVIL), "test"),
+           store_hull(database, v_hull("III"), "test")]
+    created = client.post("/api/v1/comparisons", json={"hull_ids": ids, **BODY}).json()
+    deadline = time.monotonic() + 240
+    while time.monotonic() < deadline:
+        view = client.get(f"/api/v1/comparisons/{created['id']}").json()
+        if view["job"]["status"] in ("succeeded", "failed"):
+            break
+        time.sleep(0.3)
+    assert view["job"]["status"] == "succeeded", view["job"]
+    return view
+
+
+def test_html_report_is_self_contained_and_holds_the_api_numbers(client, comparison):
+    r = client.get(f"/api/v1/comparisons/{comparison['id']}/report.html")
+    assert r.status_code == 200 and r.headers["content-type"].startswith("text/html")
+    page = r.text
+    assert "<script" not in page.lower() and not re.search(r"""(src|href)=["']?https?:""", page)
+    assert EVIL not in page and "&lt;b&gt;bold&lt;/b&gt;" in page  # escaped, never markup
+    assert page.count("<svg") >= 4  # GZ, resistance, power, heave RAO (and more)
+    for row in comparison["rows"]:
+        for value in row["values"].values():
+            assert number(value) in page, (row["criterion"], value)
+    assert comparison["job_id"] in page  # the jobs behind the numbers
+
+
+@pytest.mark.skipif(shutil.which("chromium") is None, reason="needs Debian's chromium (installed by .ci/run)")
+def test_pdf_report_has_the_same_numbers(client, comparison):
+    r = client.get(f"/api/v1/comparisons/{comparison['id']}/report.pdf")
+    assert r.status_code == 200 and r.headers["content-type"] == "application/pdf", r.text[:300]
+    pdf = PdfReader(io.BytesIO(r.content))
+    assert len(pdf.pages) >= 2
+    text = " ".join(page.extract_text() for page in pdf.pages)
+    squeezed = re.sub(r"\s+", "", text)
+    for criterion in ("gz.gz_max", "resistance.resistance", "rao.heave_peak"):
+        row = next(x for x in comparison["rows"] if x["criterion"] == criterion)
+        for value in row["values"].values():
+            assert number(value) in squeezed, (criterion, value)
+    assert "Designcomparison" in squeezed
+
+
+def test_xlsx_export_has_a_sheet_per_table_with_units(client, comparison):
+    r = client.get(f"/api/v1/comparisons/{comparison['id']}/export.xlsx")
+    assert r.status_code == 200
+    book = load_workbook(io.BytesIO(r.content))
+    assert {"hulls", "criteria", "ranking", "sensitivity"} <= set(book.sheetnames)
+    hulls = book["hulls"]
+    assert [c.value for c in hulls[1]][:4] == ["hull", "id", "LWL [m]", "speed [m/s]"]
+    assert hulls.cell(row=2, column=1).value == EVIL and hulls.cell(row=2, column=1).data_type == "s"
+    criteria = book["criteria"]
+    gz_row = next(row for row in criteria.iter_rows(min_row=2, values_only=True) if row[0] == "GZmax")
+    api = next(x for x in comparison["rows"] if x["criterion"] == "gz.gz_max")
+    assert list(gz_row[3:]) == [api["values"][str(h)] for h in comparison["params"]["hull_ids"]]
+
+
+def test_report_of_an_unfinished_comparison_is_409(client_without_worker, database):
+    ids = [store_hull(database, v_hull(m), "test") for m in ("I", "III")]
+    created = client_without_worker.post("/api/v1/comparisons", json={"hull_ids": ids, **BODY}).json()
+    r = client_without_worker.get(f"/api/v1/comparisons/{created['id']}/report.html")
+    assert r.status_code == 409 and "queued" in r.json()["detail"]
