@@ -90,3 +90,59 @@ def test_report_of_an_unfinished_comparison_is_409(client_without_worker, databa
     created = client_without_worker.post("/api/v1/comparisons", json={"hull_ids": ids, **BODY}).json()
     r = client_without_worker.get(f"/api/v1/comparisons/{created['id']}/report.html")
     assert r.status_code == 409 and "queued" in r.json()["detail"]
+
+
+def _wait(client, job_id: str, timeout_s: float = 120.0) -> dict:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        job = client.get(f"/api/v1/jobs/{job_id}").json()
+        if job["status"] in ("succeeded", "failed"):
+            return job
+        time.sleep(0.2)
+    raise AssertionError(job)
+
+
+def test_hull_report_shows_the_newest_result_of_each_analysis(client, database):
+    """Reference: the GZ and resistance jobs' own results. The report holds their derived values,
+    criteria and speeds as formatted numbers, their job ids, and the workbook their tables."""
+    from hullab.physics.hull.library import box_barge
+
+    hull_id = store_hull(database, box_barge(), "test")
+    loading = {"draft_m": 1.5, "KG_m": 2.0}
+    gz = _wait(client, client.post("/api/v1/jobs", json={"kind": "gz", "params": {
+        "hull_id": hull_id, "loading": loading, "heel_step_deg": 5}}).json()["job_id"])
+    res = _wait(client, client.post("/api/v1/jobs", json={"kind": "resistance", "params": {
+        "hull_id": hull_id, "loading": loading, "speeds_mps": [2.0, 4.0]}}).json()["job_id"])
+    assert gz["status"] == res["status"] == "succeeded"
+    page = client.get(f"/api/v1/hulls/{hull_id}/report.html").text
+    d = gz["result"]["derived"]
+    for value in (d["gz_max_m"], d["angle_gz_max_deg"], d["area_0_30_m_rad"], res["result"]["resistance_N"][1]):
+        assert number(value) in page
+    assert gz["job_id"] in page and res["job_id"] in page
+    for criterion in gz["result"]["criteria"]:
+        if criterion["attained"] is not None:
+            assert number(criterion["attained"]) in page
+    book = load_workbook(io.BytesIO(client.get(f"/api/v1/hulls/{hull_id}/export.xlsx").content))
+    assert {"particulars", "gz derived", "gz criteria", "resistance"} <= set(book.sheetnames)
+    assert [c.value for c in book["resistance"][1]][:4] == ["speed [m/s]", "Fn [-]", "trim [deg]", "resistance [N]"]
+    assert client.get("/api/v1/hulls/987654/report.html").status_code == 404
+
+
+def test_study_report_shows_the_error_history(client, database):
+    """Reference: the study's own view. Iteration 0's RMSE and job id are in the report."""
+    from hullab.physics.hull.library import box_barge
+    from hullab.workbench.synth import synthesize, to_csv
+
+    hull_id = store_hull(database, box_barge(), "test")
+    conditions = {"loading": {"draft_m": 1.5, "KG_m": 2.0, "kxx_m": 2.1}}
+    csv_text = to_csv(synthesize(box_barge(), "roll_decay", conditions, {}, noise_relative=0.01, seed=3))
+    study = client.post("/api/v1/studies", json={"hull_id": hull_id, "kind": "roll_decay", "conditions": conditions,
+                                                 "measurements_csv": csv_text, "name": "decay <i>test</i>"}).json()
+    _wait(client, study["iterations"][0]["job_id"], 240)
+    view = client.get(f"/api/v1/studies/{study['id']}").json()
+    assert view["iterations"][0]["status"] == "succeeded"
+    page = client.get(f"/api/v1/studies/{study['id']}/report.html").text
+    assert number(view["iterations"][0]["metrics"]["rmse"]) in page
+    assert view["iterations"][0]["job_id"] in page and "decay &lt;i&gt;test&lt;/i&gt;" in page
+    assert page.count("<svg") >= 2
+    assert "iterations" in load_workbook(io.BytesIO(client.get(f"/api/v1/studies/{study['id']}/export.xlsx").content)).sheetnames
