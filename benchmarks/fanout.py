@@ -171,3 +171,15 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+
+
+_SPIN = "import time\nt = time.perf_counter()\ns = 0\nfor i in range(12_000_000): s += i * i % 7\nprint(time.perf_counter() - t)"
+
+
+def parallel_ceiling() -> float:
+    """The machine's own two-process speed-up: the same CPU-bound Python loop alone, then twice at
+    once (throughput ratio). A fanned-out job cannot beat it; on a 2-vCPU VM it is often ~1.7."""
+    alone = float(subprocess.run([sys.executable, "-c", _SPIN], capture_output=True, text=True, check=True).stdout)
+    pair = [subprocess.Popen([sys.executable, "-c", _SPIN], stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    slowest = max(float(p.communicate()[0]) for p in pair)
+    return 2 * alone / slowest

@@ -186,6 +186,9 @@ def main() -> None:
         print("\nsusceptibility map (benchmarks/roll.py's 400 simulations):")
         for workers, seconds, parts in rows:
             print(f"  {workers} worker(s): {seconds:7.1f} s, {parts} parts, speed-up {base / seconds:4.2f}x")
+        from fanout import parallel_ceiling
+
+        print(f"  this machine's own two-process ceiling (a CPU loop alone and twice at once): {parallel_ceiling():4.2f}x")
 
 
 if __name__ == "__main__":

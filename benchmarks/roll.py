@@ -102,6 +102,9 @@ def main() -> None:
         print(f"{workers:7d} {sec:8.1f} {parts:6d} {400 / sec:7.1f}")
     if len(rows) == 2:
         print(f"speed-up with two workers: {rows[0][1] / rows[1][1]:.2f} x (2 cores)")
+        from fanout import parallel_ceiling
+
+        print(f"this machine's own two-process ceiling (a CPU loop alone and twice at once): {parallel_ceiling():.2f} x")
 
 
 if __name__ == "__main__":

@@ -20,7 +20,7 @@ from pypdf import PdfReader
 
 from hullab.physics.hull.library import v_hull
 from hullab.services.reports.document import number
-from tests.conftest import store_hull
+from tests.conftest import store_hull, wait_for_job
 
 EVIL = "=cmd|' /C calc'!A0 <b>bold</b>"
 BODY = {"loading": {"displacement_kg": 1.9, "KG_m": 0.045}, "water": "fresh", "froude_number": 1.0,
@@ -92,16 +92,6 @@ def test_report_of_an_unfinished_comparison_is_409(client_without_worker, databa
     assert r.status_code == 409 and "queued" in r.json()["detail"]
 
 
-def _wait(client, job_id: str, timeout_s: float = 120.0) -> dict:
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        job = client.get(f"/api/v1/jobs/{job_id}").json()
-        if job["status"] in ("succeeded", "failed"):
-            return job
-        time.sleep(0.2)
-    raise AssertionError(job)
-
-
 def test_hull_report_shows_the_newest_result_of_each_analysis(client, database):
     """Reference: the GZ and resistance jobs' own results. The report holds their derived values,
     criteria and speeds as formatted numbers, their job ids, and the workbook their tables."""
@@ -109,10 +99,10 @@ def test_hull_report_shows_the_newest_result_of_each_analysis(client, database):
 
     hull_id = store_hull(database, box_barge(), "test")
     loading = {"draft_m": 1.5, "KG_m": 2.0}
-    gz = _wait(client, client.post("/api/v1/jobs", json={"kind": "gz", "params": {
-        "hull_id": hull_id, "loading": loading, "heel_step_deg": 5}}).json()["job_id"])
-    res = _wait(client, client.post("/api/v1/jobs", json={"kind": "resistance", "params": {
-        "hull_id": hull_id, "loading": loading, "speeds_mps": [2.0, 4.0]}}).json()["job_id"])
+    gz = wait_for_job(client, client.post("/api/v1/jobs", json={"kind": "gz", "params": {
+        "hull_id": hull_id, "loading": loading, "heel_step_deg": 5}}).json()["job_id"], 120)
+    res = wait_for_job(client, client.post("/api/v1/jobs", json={"kind": "resistance", "params": {
+        "hull_id": hull_id, "loading": loading, "speeds_mps": [2.0, 4.0]}}).json()["job_id"], 120)
     assert gz["status"] == res["status"] == "succeeded"
     page = client.get(f"/api/v1/hulls/{hull_id}/report.html").text
     d = gz["result"]["derived"]
@@ -138,7 +128,7 @@ def test_study_report_shows_the_error_history(client, database):
     csv_text = to_csv(synthesize(box_barge(), "roll_decay", conditions, {}, noise_relative=0.01, seed=3))
     study = client.post("/api/v1/studies", json={"hull_id": hull_id, "kind": "roll_decay", "conditions": conditions,
                                                  "measurements_csv": csv_text, "name": "decay <i>test</i>"}).json()
-    _wait(client, study["iterations"][0]["job_id"], 240)
+    wait_for_job(client, study["iterations"][0]["job_id"], 240)
     view = client.get(f"/api/v1/studies/{study['id']}").json()
     assert view["iterations"][0]["status"] == "succeeded"
     page = client.get(f"/api/v1/studies/{study['id']}/report.html").text

@@ -42,12 +42,7 @@ def lines(series: list[tuple[str, Sequence, Sequence]], xlabel: str, ylabel: str
         px, py = _clean(xs, ys)
         ax.plot(px, py, label=label, linewidth=1.4)
     ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    if title:
-        ax.set_title(title)
-    if len(series) > 1:
-        ax.legend(fontsize=8)
-    return _svg(fig)
+    return _finish(fig, ax, ylabel, title, legend=len(series) > 1)
 
 
 def bars(categories: list[str], groups: list[tuple[str, list[float | None]]], ylabel: str, title: str = "") -> str:
@@ -59,9 +54,13 @@ def bars(categories: list[str], groups: list[tuple[str, list[float | None]]], yl
         xs = [i + (g - (n - 1) / 2) * width for i in range(len(categories))]
         ax.bar(xs, [v if isinstance(v, (int, float)) and math.isfinite(v) else 0.0 for v in values], width, label=label)
     ax.set_xticks(range(len(categories)), categories)
+    return _finish(fig, ax, ylabel, title, legend=len(groups) > 1)
+
+
+def _finish(fig, ax, ylabel: str, title: str, legend: bool) -> str:
     ax.set_ylabel(ylabel)
     if title:
         ax.set_title(title)
-    if len(groups) > 1:
+    if legend:
         ax.legend(fontsize=8)
     return _svg(fig)
