@@ -92,6 +92,17 @@ def test_report_of_an_unfinished_comparison_is_409(client_without_worker, databa
     assert r.status_code == 409 and "queued" in r.json()["detail"]
 
 
+def _pdf_has(client, url: str, values: list) -> None:
+    """The PDF of ``url`` opens and its extracted text holds ``values`` as the report formats them."""
+    if shutil.which("chromium") is None:
+        return
+    r = client.get(url)
+    assert r.status_code == 200 and r.headers["content-type"] == "application/pdf", r.text[:300]
+    pages = PdfReader(io.BytesIO(r.content)).pages
+    squeezed = re.sub(r"\s+", "", " ".join(p.extract_text() for p in pages))
+    assert len(pages) >= 1 and all(number(v) in squeezed for v in values), (url, values)
+
+
 def test_hull_report_shows_the_newest_result_of_each_analysis(client, database):
     """Reference: the GZ and resistance jobs' own results. The report holds their derived values,
     criteria and speeds as formatted numbers, their job ids, and the workbook their tables."""
@@ -112,6 +123,7 @@ def test_hull_report_shows_the_newest_result_of_each_analysis(client, database):
     for criterion in gz["result"]["criteria"]:
         if criterion["attained"] is not None:
             assert number(criterion["attained"]) in page
+    _pdf_has(client, f"/api/v1/hulls/{hull_id}/report.pdf", [d["gz_max_m"], res["result"]["resistance_N"][1]])
     book = load_workbook(io.BytesIO(client.get(f"/api/v1/hulls/{hull_id}/export.xlsx").content))
     assert {"particulars", "gz derived", "gz criteria", "resistance"} <= set(book.sheetnames)
     assert [c.value for c in book["resistance"][1]][:4] == ["speed [m/s]", "Fn [-]", "trim [deg]", "resistance [N]"]
@@ -135,4 +147,5 @@ def test_study_report_shows_the_error_history(client, database):
     assert number(view["iterations"][0]["metrics"]["rmse"]) in page
     assert view["iterations"][0]["job_id"] in page and "decay &lt;i&gt;test&lt;/i&gt;" in page
     assert page.count("<svg") >= 2
+    _pdf_has(client, f"/api/v1/studies/{study['id']}/report.pdf", [view["iterations"][0]["metrics"]["rmse"]])
     assert "iterations" in load_workbook(io.BytesIO(client.get(f"/api/v1/studies/{study['id']}/export.xlsx").content)).sheetnames
