@@ -132,3 +132,13 @@ def test_the_seed_002_case_ready_made(client, database):
             rows["resistance.effective_power"]["values"][str(h)] / 0.7, rel=1e-9)
     assert any("deadrise" in w for w in view["warnings"])
     assert client.post("/api/v1/comparisons/presets/nonsense").status_code == 404
+
+
+def test_only_the_analyses_the_asked_rows_need_run(client, v_hulls):
+    """``criteria`` [GZmax, resistance]: two parts per hull (gz, resistance), no RAO, MSI or SGISC job."""
+    body = {**BODY, "hull_ids": v_hulls, "criteria": ["gz.gz_max", "resistance.resistance"], "weights": {}}
+    view = _finished(client, client.post("/api/v1/comparisons", json=body).json()["id"])
+    assert view["job"]["parts"]["total"] == 2 * len(v_hulls)
+    assert [r["criterion"] for r in view["rows"]] == ["gz.gz_max", "resistance.resistance"]
+    kinds = {j["kind"] for j in client.get("/api/v1/jobs", params={"limit": 100}).json()["jobs"]}
+    assert kinds == {"comparison", "gz", "resistance"}

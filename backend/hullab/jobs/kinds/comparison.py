@@ -78,7 +78,8 @@ def analyses(p: ComparisonParams, hull_id: int, setup: dict) -> list[dict]:
     common = {"hull_id": hull_id, "loading": setup["loading"], "water": p.water}
     v, lwl = setup["speed_mps"], setup["lwl_m"]
     speeds = sorted({round(fr * math.sqrt(G * lwl), 9) for fr in FROUDE_SWEEP} | {v})
-    wanted = {"gz", "resistance", "rao", "msi", "sgisc_parametric_roll"}
+    # only the analyses the asked rows need (all by default)
+    wanted = {crit.criterion_of(row).analysis for row in (p.criteria or p.row_ids())}
     out = [
         {"analysis": "gz", "kind": "gz", "params": {**common, "heel_max_deg": 180.0, "heel_step_deg": 2.0}},
         {"analysis": "resistance", "kind": "resistance",
