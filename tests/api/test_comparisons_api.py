@@ -86,6 +86,8 @@ def test_a_comparison_of_two_v_hulls(client, v_hulls):
     ({"criteria": ["gz.gz_max", "nonsense"]}, "criteria.1"),
     ({"deck_points": [{"label": "a"}]}, "deck_points.0.x_frac"),
     ({"headings_deg": [180, 180]}, "headings_deg"),
+    ({"loading": {"displacement_kg": 1.9, "KG_m": 1e9}}, "loading.KG_m"),
+    ({"loading": None, "loadings": {"999": {"displacement_kg": 1.9, "KG_m": 0.045}}}, "loadings.999"),
 ])
 def test_refusals_name_the_field_and_store_nothing(client_without_worker, v_hulls, change, loc):
     body = {k: v for k, v in {"hull_ids": v_hulls, **BODY, **change}.items() if v is not None}

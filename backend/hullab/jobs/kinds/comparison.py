@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 
+from hullab.contracts.loading import bound_problems
 from hullab.contracts.params.comparison import ComparisonParams, DeckPointParams
 from hullab.contracts.results.comparison import ComparisonResult
 from hullab.design import criteria as crit
@@ -237,6 +238,11 @@ def _check(p: ComparisonParams, hulls: dict) -> list[tuple[str, str]]:
     problems = []
     for hull_id in p.hull_ids:
         where = "loading" if p.loading is not None else f"loadings.{hull_id}"
+        bounds = bound_problems(hulls[hull_id], p.loading_of(hull_id))
+        if bounds:  # values no loading of this hull can have: the balance below could overflow
+            problems += [(where + loc[len("loading"):] if loc.startswith("loading") else f"{where}.{loc}",
+                          f"hull {hull_id}: {msg}") for loc, msg in bounds]
+            continue
         try:
             equilibrium_hydrostatics(hulls[hull_id], p.loading_of(hull_id).to_loading(p.water))
         except InputError as exc:
