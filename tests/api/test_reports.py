@@ -131,7 +131,8 @@ def test_hull_report_shows_the_newest_result_of_each_analysis(client, database):
 
 
 def test_study_report_shows_the_error_history(client, database):
-    """Reference: the study's own view. Iteration 0's RMSE and job id are in the report."""
+    """Reference: the study's own view. Iteration 0's RMSE and job id, and its diagnosis's verdict
+    and job id, are in the report."""
     from hullab.physics.hull.library import box_barge
     from hullab.workbench.synth import synthesize, to_csv
 
@@ -141,11 +142,14 @@ def test_study_report_shows_the_error_history(client, database):
     study = client.post("/api/v1/studies", json={"hull_id": hull_id, "kind": "roll_decay", "conditions": conditions,
                                                  "measurements_csv": csv_text, "name": "decay <i>test</i>"}).json()
     wait_for_job(client, study["iterations"][0]["job_id"], 240)
+    diagnosis = wait_for_job(client, client.post(f"/api/v1/studies/{study['id']}/diagnose").json()["job_id"], 240)
+    assert diagnosis["status"] == "succeeded", diagnosis["error"]
     view = client.get(f"/api/v1/studies/{study['id']}").json()
     assert view["iterations"][0]["status"] == "succeeded"
     page = client.get(f"/api/v1/studies/{study['id']}/report.html").text
     assert number(view["iterations"][0]["metrics"]["rmse"]) in page
     assert view["iterations"][0]["job_id"] in page and "decay &lt;i&gt;test&lt;/i&gt;" in page
+    assert f"Verdict: {diagnosis['result']['verdict']}" in page and diagnosis["job_id"] in page
     assert page.count("<svg") >= 2
     _pdf_has(client, f"/api/v1/studies/{study['id']}/report.pdf", [view["iterations"][0]["metrics"]["rmse"]])
     assert "iterations" in load_workbook(io.BytesIO(client.get(f"/api/v1/studies/{study['id']}/export.xlsx").content)).sheetnames

@@ -50,11 +50,13 @@ def build(view: dict) -> Report:
         result = d.get("result") or {}
         ds = report.section(f"Diagnosis of iteration {d['iteration_index']}")
         ds.paragraph(f"Verdict: {result.get('verdict') or d.get('status')}. {result.get('summary') or ''}")
-        if result.get("recommendation"):
-            ds.paragraph(f"Recommendation: {result['recommendation'] if isinstance(result['recommendation'], str) else result['recommendation']}")
+        if isinstance(result.get("recommendation"), str):
+            ds.paragraph(f"Recommendation: {result['recommendation']}")
         candidates = result.get("candidates") or []
         if candidates:
-            ds.table(Table("Candidates, best first", [("effect", ""), ("ΔBIC", ""), ("RMSE", "")],
-                           [[c.get("effect"), c.get("delta_bic"), c.get("rmse")] for c in candidates],
+            ds.table(Table("Candidates, best first", [("effect", ""), ("ΔBIC", "-"), ("RMSE before", ""),
+                                                      ("RMSE after", ""), ("significant", "")],
+                           [[c.get("title") or c.get("effect"), c.get("delta_bic"), c.get("rmse_before"),
+                             c.get("rmse_after"), c.get("significant")] for c in candidates],
                            sheet=f"diagnosis {d['iteration_index']}"))
     return report
