@@ -1,4 +1,4 @@
-// hullab dashboard: a hash router over three views.
+// hullab dashboard: a hash router over the views.
 //
 //   #/hulls                      hull library (list, upload, generate)
 //   #/hulls/{id}                 hull: body plan, profile, hydrostatics at a chosen draft
@@ -8,6 +8,8 @@
 //   #/hulls/{id}/roll[/{job_id}]  time-domain roll, decay, Ince–Strutt, susceptibility map, IMO SGISC
 //   #/studies[?hull={id}]        validation studies: list, new study (CSV or synthetic data)
 //   #/studies/{id}[/{index}]     a study: measured vs model, residual, regimes, diagnosis, iterations
+//   #/comparisons                design comparisons: list, new comparison (2–8 hulls, one loading)
+//   #/comparisons/{id}           a comparison: criteria table (best marked), weights (live ranking), overlay plots
 
 import { api } from "./core/api.js";
 import { installAuthenticatedDownloads } from "./core/auth.js";
@@ -20,6 +22,8 @@ import * as seakeeping from "./views/seakeeping/index.js";
 import * as roll from "./views/roll/index.js";
 import * as studies from "./views/studies/index.js";
 import * as study from "./views/study/index.js";
+import * as comparisons from "./views/comparisons/index.js";
+import * as comparison from "./views/comparisons/view.js";
 
 /** #/hulls/{id}/{view.NAME}[/{job_id}]: an analysis of a hull, with the job to show if the URL names one. */
 function analysisRoute(view) {
@@ -48,6 +52,8 @@ const ROUTES = [
     view: study,
     params: (m) => ({ id: m[1], index: m[2] !== undefined ? Number(m[2]) : null }),
   },
+  { re: /^#\/comparisons\/?$/, view: comparisons, params: () => ({}) },
+  { re: /^#\/comparisons\/(\d+)\/?$/, view: comparison, params: (m) => ({ id: m[1] }) },
 ];
 
 const root = document.getElementById("view");

@@ -57,6 +57,11 @@ def test_a_comparison_of_two_v_hulls(client, v_hulls):
         rao = client.get(f"/api/v1/jobs/{rows['rao.heave_peak']['source'][str(h)]}/result.json").json()
         assert rows["rao.heave_peak"]["values"][str(h)] == max(max(x for x in r["heave"] if x is not None)
                                                               for r in rao["responses"])
+    for row in view["rows"]:  # a pass/fail row's best is a passing hull, or none when all fail
+        if row["pass"] is not None:
+            passing = [h for h, ok in row["pass"].items() if ok]
+            assert (row["best"] is None) == (not passing) and (row["best"] is None or str(row["best"]) in passing)
+    assert rows["gz.is_code"]["best"] is None  # models of 0.6 m meet none of the IS Code's absolute values
     best = rows["resistance.resistance"]["best"]
     assert rows["resistance.resistance"]["values"][str(best)] == min(rows["resistance.resistance"]["values"].values())
     assert [x["hull_id"] for x in view["ranking"]] == [x["hull_id"] for x in

@@ -3,6 +3,7 @@
 Run:  .venv/bin/python tests/browser/screenshot.py [--out docs/screenshot.png] [--hull NAME]
       .venv/bin/python tests/browser/screenshot.py --view roll --out /tmp/roll.png [--full-page]
       .venv/bin/python tests/browser/screenshot.py --view study --out /tmp/study.png [--scroll diagnosis]
+      .venv/bin/python tests/browser/screenshot.py --view comparison --viewport 1400x1000 --out /tmp/comparison.png
 
 Starts the real app (`hullab serve` with a throwaway data dir), opens the demo containership
 (or the hull whose name contains ``--hull``), presses "Compare calm / crest / trough" with the
@@ -12,6 +13,9 @@ on λ = L) has been simulated, scrolled to the simulation's result.
 ``--view study``: the demo study "Containership roll decay with two hidden effects" after
 "Diagnose" and "Add" on the best candidate (iteration 1 shown, the error history falling);
 ``--view studies``: the study list and the new-study form with the synthetic-data panel open.
+``--view comparison``: a design comparison of the seed 002 V-hull models (created through the API,
+its job followed to the end); ``--view comparisons``: the comparison list and the form after the
+"Seed 002 Models I–IV" preset. ``--viewport 1400x1000`` sets the window size.
 Uses the Debian chromium (never `playwright install`).
 """
 
@@ -101,16 +105,39 @@ def shoot_studies(page, base_url: str) -> None:
     page.evaluate("window.scrollTo(0, 0)")  # a sticky top bar is captured where the page was scrolled
 
 
+def shoot_comparison(page, base_url: str) -> None:
+    """Seed 002's ready-made comparison of the demo V-hull models I-IV, once its job is done."""
+    req = urllib.request.Request(f"{base_url}/api/v1/comparisons/presets/seed002", method="POST")
+    with urllib.request.urlopen(req, timeout=30) as r:
+        cid = json.loads(r.read())["id"]
+    page.goto(f"{base_url}/#/comparisons/{cid}")
+    page.wait_for_selector("#cmp-criteria", timeout=900_000)
+    page.wait_for_selector('#cmp-gz-plot[data-ready="1"]', timeout=60_000)
+    page.evaluate("() => window.scrollTo(0, 0)")
+
+
+def shoot_comparisons(page, base_url: str) -> None:
+    page.goto(f"{base_url}/#/comparisons")
+    page.wait_for_selector("#cmp-form")
+    page.click("#cmp-preset-seed002")
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(ROOT / "docs" / "screenshot.png"))
     ap.add_argument("--hull", default=None, help="part of the demo hull's name (default: containership)")
     ap.add_argument("--full-page", action="store_true", help="capture the whole page, not 1400×900")
-    ap.add_argument("--view", choices=("gz", "roll", "study", "studies", "resistance", "seakeeping"), default="gz",
-                    help="which view to capture (default: gz)")
+    ap.add_argument("--view", choices=("gz", "roll", "study", "studies", "resistance", "seakeeping", "comparison", "comparisons"),
+                    default="gz", help="which view to capture (default: gz)")
+    ap.add_argument("--viewport", default=f"{VIEWPORT['width']}x{VIEWPORT['height']}",
+                    help="window size WxH (default: %(default)s)")
     ap.add_argument("--scroll", default=None,
                     help="--view study: 'diagnosis' (iteration 0's diagnosis) or an element id to scroll to")
     args = ap.parse_args()
+    try:
+        width, height = (int(v) for v in args.viewport.lower().split("x"))
+    except ValueError:
+        raise SystemExit(f"--viewport: WxH, e.g. 1400x1000, not {args.viewport!r}") from None
 
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
     if not exe:
@@ -127,7 +154,7 @@ def main() -> int:
             hull = pick_hull(server.url, args.hull)
             with sync_playwright() as pw:
                 browser = pw.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS, headless=True)
-                page = browser.new_page(viewport=VIEWPORT)
+                page = browser.new_page(viewport={"width": width, "height": height})
                 errors: list[str] = []
                 page.on("pageerror", lambda e: errors.append(str(e)))
                 page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
@@ -137,6 +164,10 @@ def main() -> int:
                     shoot_study(page, server.url, args.scroll)
                 elif args.view == "studies":
                     shoot_studies(page, server.url)
+                elif args.view == "comparison":
+                    shoot_comparison(page, server.url)
+                elif args.view == "comparisons":
+                    shoot_comparisons(page, server.url)
                 elif args.view in ("resistance", "seakeeping"):  # the form as it opens
                     page.goto(f"{server.url}/#/hulls/{hull['id']}/{args.view}")
                     page.wait_for_selector("#res-form" if args.view == "resistance" else "#sk-loading")
@@ -156,7 +187,8 @@ def main() -> int:
                 print("page errors:\n  " + "\n  ".join(errors), file=sys.stderr)
         finally:
             server.stop()
-    print(f"wrote {out} ({hull['name']})")
+    shown = "the seed 002 V-hull models" if args.view in ("comparison", "comparisons") else hull["name"]
+    print(f"wrote {out} ({shown})")
     return 0
 
 

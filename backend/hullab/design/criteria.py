@@ -65,7 +65,7 @@ CATALOG: tuple[Criterion, ...] = (
     Criterion("rao.roll_peak_frequency", "seakeeping", "Encounter frequency of the roll RAO peak", "rad/s", None,
               "rao"),
     Criterion("msi", "seakeeping", "MSI at the deck point (worst heading)", "%", "lower", "msi",
-              "one row per deck point, msi.<label>"),
+              "the worst of the compared headings; Lloyd (O'Hanlon & McCauley) at 2 h"),
     Criterion("sgisc.parametric_roll", "stability", "Parametric roll, SGISC level 1: (δGM1/GM) / R_PR", "-",
               "lower", "sgisc_parametric_roll", "IMO MSC.1/Circ.1627: passes (not vulnerable at level 1) when ≤ 1"),
 )

@@ -145,6 +145,14 @@ export const api = {
   jobCsvUrl: (id) => `${API}/jobs/${encodeURIComponent(id)}/result.csv`,
   jobJsonUrl: (id) => `${API}/jobs/${encodeURIComponent(id)}/result.json`,
   hydrostaticTable: (id, query) => request("GET", `/hulls/${encodeURIComponent(id)}/hydrostatics/table`, { query }),
+  /** Design comparisons (issue 13): several hulls through the same analyses, ranked by weights. */
+  listComparisons: () => request("GET", "/comparisons"),
+  createComparison: (body) => request("POST", "/comparisons", { json: body }),
+  createComparisonPreset: (preset) => request("POST", `/comparisons/presets/${encodeURIComponent(preset)}`),
+  getComparison: (id, opts) => request("GET", `/comparisons/${encodeURIComponent(id)}`, opts),
+  /** New weights {group or row id: weight}: the comparison with its new ranking (nothing recomputed). */
+  setComparisonWeights: (id, weights, opts) => request("PUT", `/comparisons/${encodeURIComponent(id)}/weights`, { json: weights, ...opts }),
+  deleteComparison: (id) => request("DELETE", `/comparisons/${encodeURIComponent(id)}`),
 };
 
 // Lists may come bare or wrapped ({items: [...]}, {hulls: [...]}).

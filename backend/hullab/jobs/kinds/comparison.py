@@ -205,6 +205,8 @@ def _combine(p: ComparisonParams, parts: list[dict], ctx: JobContext) -> dict:
         row = Row(row_id, c.group, c.unit, c.better, values)
         ranking_rows.append(row)
         known = {h: v for h, v in values.items() if v is not None}
+        if any(slot["pass"].get(h) is not None for h in hulls):  # a pass/fail row: only a passing hull is best
+            known = {h: v for h, v in known.items() if slot["pass"].get(h)}
         best = None
         if c.better and known:
             best = (max if c.better == "higher" else min)(known, key=known.get)
