@@ -468,3 +468,36 @@ export function addRemovableRow(rows, row, { el, parent, del, reindex }) {
   reindex();
   return row;
 }
+
+/** A delete button that asks twice: the first click arms it ("Confirm delete" for 4 s), the
+ *  second runs `onConfirm` (disabled while it runs; `onConfirm` re-enables it on failure). */
+export function confirmDelete(button, onConfirm) {
+  button.addEventListener("click", async () => {
+    if (button.dataset.armed !== "1") {
+      button.dataset.armed = "1";
+      button.textContent = "Confirm delete";
+      button.classList.add("armed");
+      setTimeout(() => {
+        if (button.isConnected && button.dataset.armed === "1") {
+          button.dataset.armed = "0";
+          button.textContent = "Delete";
+          button.classList.remove("armed");
+        }
+      }, 4000);
+      return;
+    }
+    button.disabled = true;
+    await onConfirm();
+  });
+  return button;
+}
+
+/** Call `refresh` again in 1.5 s while `busy` (something listed is still computing). */
+export function refreshWhile(state, busy, refresh) {
+  if (!busy) return;
+  const t = setTimeout(() => {
+    state.timers.delete(t);
+    if (state.alive) refresh();
+  }, 1500);
+  state.timers.add(t);
+}

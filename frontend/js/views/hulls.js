@@ -4,7 +4,7 @@
 import { api, asList } from "../core/api.js";
 import {
   h, clear, fmt, DASH, field, selectField, clearErrors, showErrors, numVal,
-  particulars, sourceLabel, inputValue, isNum,
+  particulars, sourceLabel, inputValue, isNum, confirmDelete,
 } from "../core/ui.js";
 
 export const NAME = "hulls";
@@ -94,21 +94,7 @@ function hullTable(list, state, refresh, listMsg) {
     const demo = hull.source === "library:demo";
     const del = h("button", { type: "button", class: "btn small danger-ghost", disabled: demo,
       title: demo ? "Demo hulls are read-only for everyone" : "Delete this hull" }, "Delete");
-    del.addEventListener("click", async () => {
-      if (del.dataset.armed !== "1") {
-        del.dataset.armed = "1";
-        del.textContent = "Confirm delete";
-        del.classList.add("armed");
-        setTimeout(() => {
-          if (del.isConnected && del.dataset.armed === "1") {
-            del.dataset.armed = "0";
-            del.textContent = "Delete";
-            del.classList.remove("armed");
-          }
-        }, 4000);
-        return;
-      }
-      del.disabled = true;
+    confirmDelete(del, async () => {
       try {
         await api.deleteHull(hull.id);
         listMsg.textContent = `Deleted “${hull.name || hull.id}”.`;

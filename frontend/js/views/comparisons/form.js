@@ -6,10 +6,11 @@
 
 import { api } from "../../core/api.js";
 import { h, field, clearErrors, showErrors, numVal, inputValue, isNum, inp, r3, fmt, particulars, metadataKG,
-  busyOf, addRemovableRow, fieldErrors, parseList, formCard } from "../../core/ui.js";
+  busyOf, fieldErrors, parseList, formCard } from "../../core/ui.js";
 import { presetsOf } from "../../core/hull.js";
 import { fnToMps, wavePeriod } from "../../core/units.js";
 import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
+import { deckPointRow } from "../../forms/deck_point_row.js";
 import { MIN_HULLS, MAX_HULLS, MAX_POINTS, MAX_HEADINGS, GROUPS, SPECTRA } from "./common.js";
 
 const DEFAULT_POINTS = [{ label: "bow", x_frac: 0.9 }, { label: "midship", x_frac: 0.5 }];
@@ -157,15 +158,8 @@ export function buildComparisonForm({ hulls, schema, onCreated }) {
     h("div", { class: "points-actions" }, addPoint, h("span", { class: "hint" }, `up to ${MAX_POINTS} points; MSI needs the sea`)));
   const pointRows = [];
   function addRow(pt = {}) {
-    const mk = (type, v, cls, extra) => h("input", { type, step: "any", class: cls, value: v === undefined || v === null ? null : (type === "text" ? v : inputValue(v)), ...extra });
-    const labelIn = mk("text", pt.label ?? `point ${pointRows.length + 1}`, "pt-label", { "aria-label": "Point label", maxlength: 40 });
-    const xIn = mk("number", pt.x_frac, "pt-x", { "aria-label": "x as a fraction of the length [–]", min: 0, max: 1 });
-    const yIn = mk("number", pt.y_m ?? 0, "pt-y", { "aria-label": "y [m]" });
-    const zIn = mk("number", pt.z_m ?? 0, "pt-z", { "aria-label": "z [m]" });
-    const cells = [labelIn, xIn, yIn, zIn].map((i) => h("div", { class: "field" }, i));
-    const del = h("button", { type: "button", class: "btn small ghost pt-del", title: "Remove this point" }, "✕");
-    const tr = h("tr", { class: "pt-row" }, cells.map((c, i) => h("td", { class: i ? "num" : null }, c)), h("td", {}, del));
-    return addRemovableRow(pointRows, { tr, labelIn, xIn, yIn, zIn, cells }, { el: tr, parent: pointsBody, del, reindex });
+    return deckPointRow(pointRows, pt, { x: { value: pt.x_frac, label: "x as a fraction of the length [–]", min: 0, max: 1 },
+      labelMax: 40, parent: pointsBody, reindex });
   }
   function reindex() {
     pointRows.forEach((r, i) => {

@@ -7,7 +7,7 @@
 //   DELETE /api/v1/comparisons/{id}    -> 204 (its analysis jobs stay: other requests reuse them)
 
 import { api, asList } from "../../core/api.js";
-import { h, clear, DASH, isNum } from "../../core/ui.js";
+import { h, clear, DASH, isNum, confirmDelete, refreshWhile } from "../../core/ui.js";
 import { kindSchemas } from "../../forms/schema.js";
 import { buildComparisonForm } from "./form.js";
 import { when } from "./common.js";
@@ -54,13 +54,7 @@ export async function render(root, params, ctx) {
       refresh();
     } }));
     // Comparisons still computing: refresh until they are done.
-    if (list.some((c) => c.status === "queued" || c.status === "running")) {
-      const t = setTimeout(() => {
-        state.timers.delete(t);
-        if (state.alive) refresh();
-      }, 1500);
-      state.timers.add(t);
-    }
+    refreshWhile(state, list.some((c) => c.status === "queued" || c.status === "running"), refresh);
   }
   refresh();
   return () => {
@@ -80,21 +74,7 @@ function comparisonTable(list, { onDeleted }) {
   if (!list.length) return h("p", { class: "empty", id: "cmp-empty" }, "No comparison yet. Pick the hulls in the form (or press “Seed 002 Models I–IV”).");
   const rows = list.map((c) => {
     const del = h("button", { type: "button", class: "btn small danger-ghost cmp-del", title: "Delete this comparison (its analysis jobs stay)" }, "Delete");
-    del.addEventListener("click", async () => {
-      if (del.dataset.armed !== "1") {
-        del.dataset.armed = "1";
-        del.textContent = "Confirm delete";
-        del.classList.add("armed");
-        setTimeout(() => {
-          if (del.isConnected && del.dataset.armed === "1") {
-            del.dataset.armed = "0";
-            del.textContent = "Delete";
-            del.classList.remove("armed");
-          }
-        }, 4000);
-        return;
-      }
-      del.disabled = true;
+    confirmDelete(del, async () => {
       try {
         await api.deleteComparison(c.id);
         onDeleted(c);

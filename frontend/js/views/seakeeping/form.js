@@ -1,9 +1,10 @@
 // The seakeeping form: loading, the RAO set (speeds, headings, frequencies) and the MSI set
 // (sea state, speed, heading, deck points and grid).
 
-import { h, fmt, field, selectField, clearErrors, numVal, inputValue, isNum, busyOf, addRemovableRow, fieldErrors } from "../../core/ui.js";
+import { h, fmt, field, selectField, clearErrors, numVal, inputValue, isNum, busyOf, fieldErrors } from "../../core/ui.js";
 import { loadingCard } from "../../forms/loading.js";
 import { schemaField, readSchemaFields, fillSchemaFields } from "../../forms/schema.js";
+import { deckPointRow } from "../../forms/deck_point_row.js";
 import { fnToMps, mpsToFn, waveLength, waveOmega, lengthFrequency, KNOT } from "../../core/units.js";
 import { MAX_SPEEDS, MAX_OMEGAS, MAX_POINTS, MAX_GRID, HEADINGS, SEA_PRESETS, SPECTRA, SPEED_UNITS, inp, r3, parseList, num } from "./common.js";
 
@@ -107,15 +108,7 @@ export function buildForm(hull, geo, schemas) {
     h("div", { class: "points-actions" }, addPoint, h("span", { class: "hint" }, `up to ${MAX_POINTS} points`)));
   const pointRows = [];
   function addRow(pt = {}) {
-    const mk = (key, v, cls, extra = {}) => h("input", { type: key === "label" ? "text" : "number", step: "any", class: cls, value: v === undefined || v === null ? null : (key === "label" ? v : inputValue(v)), ...extra });
-    const labelIn = mk("label", pt.label ?? `point ${pointRows.length + 1}`, "pt-label", { "aria-label": "Point label", maxlength: 80 });
-    const xIn = mk("x", pt.x_m, "pt-x", { "aria-label": "x [m]" });
-    const yIn = mk("y", pt.y_m ?? 0, "pt-y", { "aria-label": "y [m]" });
-    const zIn = mk("z", pt.z_m ?? D, "pt-z", { "aria-label": "z [m]" });
-    const cells = [labelIn, xIn, yIn, zIn].map((i) => h("div", { class: "field" }, i));
-    const del = h("button", { type: "button", class: "btn small ghost pt-del", title: "Remove this point" }, "✕");
-    const tr = h("tr", { class: "pt-row" }, cells.map((c, i) => h("td", { class: i ? "num" : null }, c)), h("td", {}, del));
-    return addRemovableRow(pointRows, { tr, labelIn, xIn, yIn, zIn, cells }, { el: tr, parent: pointsBody, del, reindex });
+    return deckPointRow(pointRows, pt, { x: { value: pt.x_m, label: "x [m]" }, z: D, labelMax: 80, parent: pointsBody, reindex });
   }
   function reindex() {
     pointRows.forEach((r, i) => {

@@ -13,7 +13,7 @@
 // CSV input (and the line is selected in the paste box).
 
 import { api, request, asList } from "../../core/api.js";
-import { h, clear, fmt, DASH, isNum } from "../../core/ui.js";
+import { h, clear, fmt, DASH, isNum, refreshWhile } from "../../core/ui.js";
 import { kindTitle, measuredUnit, demoNotes, conditionsDoc } from "../../core/studies.js";
 import { buildNewStudyForm } from "./new_study.js";
 
@@ -61,13 +61,7 @@ export async function render(root, params, ctx) {
     if (hullFilter) list = list.filter((s) => String(s.hull_id) === hullFilter);
     clear(listBody).append(studyTable(list, condDoc, notes, hullFilter));
     // Iterations still running: refresh until they are done.
-    if (list.some((s) => s.latest && (s.latest.status === "queued" || s.latest.status === "running"))) {
-      const t = setTimeout(() => {
-        state.timers.delete(t);
-        if (state.alive) refresh();
-      }, 1500);
-      state.timers.add(t);
-    }
+    refreshWhile(state, list.some((s) => s.latest && (s.latest.status === "queued" || s.latest.status === "running")), refresh);
   }
   refresh();
   return () => {
