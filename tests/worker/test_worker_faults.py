@@ -60,6 +60,15 @@ def _start_worker(settings: Settings, log_path) -> subprocess.Popen:
                                 start_new_session=True)
 
 
+def _wait_ready(log_path, n: int, timeout_s: float = 90.0) -> None:
+    """Until the workers' log says "ready." ``n`` times (the n-th worker consumes)."""
+    deadline = time.monotonic() + timeout_s
+    while log_path.read_text(errors="replace").count("ready.") < n:
+        if time.monotonic() > deadline:
+            raise AssertionError(f"worker {n} not ready within {timeout_s} s:\n{log_path.read_text()[-3000:]}")
+        time.sleep(0.05)
+
+
 def _kill(process: subprocess.Popen) -> None:
     try:
         os.killpg(process.pid, signal.SIGKILL)  # the main process and its pool children at once
@@ -85,8 +94,11 @@ def test_every_job_ends_after_random_sigkills(stack, tmp_path):
     worker = _start_worker(settings, log_path)
     kills = 0
     try:
-        for _ in range(3):
-            time.sleep(rng.uniform(1.0, 4.0))
+        for k in range(3):
+            # at a random moment while this worker works: after it is ready (on a loaded machine
+            # a restarted worker took over 2.5 s to start, and a kill before then tested nothing)
+            _wait_ready(log_path, k + 1)
+            time.sleep(rng.uniform(0.3, 2.0))
             _kill(worker)
             kills += 1
             worker = _start_worker(settings, log_path)
