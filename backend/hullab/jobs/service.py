@@ -227,10 +227,10 @@ class DatabaseJobContext:
         ``(job_id, result)``; an invalid ``params`` raises InputError naming the field."""
         kind = find_kind(kind_name)
         try:
-            validated = kind.params_model.model_validate(params)
-        except pydantic.ValidationError as exc:
-            first = exc.errors()[0]
-            raise InputError(".".join(map(str, first["loc"])), first["msg"]) from None
+            validated = validate_params(kind, params)
+        except JobInputError as exc:
+            loc, msg = exc.errors[0]
+            raise InputError(loc.removeprefix("params."), msg) from None
         canonical = to_jsonable(validated.model_dump(mode="json"))
         with self._sessions() as session:
             owner = session.scalar(select(Job.workspace_id).where(Job.id == self._job_id))

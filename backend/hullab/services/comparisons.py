@@ -9,6 +9,7 @@ from typing import Any, Callable
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
+from hullab.contracts.base import MAX_ID
 from hullab.contracts.params.comparison import ComparisonParams
 from hullab.db.models import Comparison, Job, JobStatus, as_utc
 from hullab.design.criteria import GROUPS
@@ -51,7 +52,7 @@ def create(session: Session, body: dict[str, Any], enqueue: Callable[[str], obje
 
 
 def _get(session: Session, comparison_id: int) -> Comparison:
-    row = session.get(Comparison, comparison_id) if 1 <= comparison_id <= 2**63 - 1 else None
+    row = session.get(Comparison, comparison_id) if 1 <= comparison_id <= MAX_ID else None
     if row is None or not access.visible(row):
         raise ServiceError(404, f"comparison {comparison_id} does not exist", title="Comparison not found")
     return row
