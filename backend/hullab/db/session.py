@@ -27,6 +27,10 @@ SQLITE_BUSY_TIMEOUT_MS = 30_000
 READ_ONLY = "hullab_read_only"
 #: SQLite connections are cheap: as many as the API's worker threads, so none waits for one.
 SQLITE_POOL_SIZE, SQLITE_POOL_OVERFLOW = 20, 40
+#: A server database's pool keeps as many connections as a process uses at once: SQLAlchemy
+#: closes an overflow connection when it is returned, and with the default 5 nearly every
+#: request under load opened a new PostgreSQL connection (a backend fork and a login each).
+SERVER_POOL_SIZE, SERVER_POOL_OVERFLOW = 20, 10
 MIGRATIONS_DIR = Path(__file__).with_name("migrations")
 
 
@@ -66,7 +70,8 @@ JSON_CODEC = {"json_serializer": _json_text, "json_deserializer": loads_stored}
 
 def _create_engine(url: str) -> Engine:
     if not url.startswith("sqlite"):
-        return create_engine(url, pool_pre_ping=True, **JSON_CODEC)
+        return create_engine(url, pool_pre_ping=True, pool_size=SERVER_POOL_SIZE,
+                             max_overflow=SERVER_POOL_OVERFLOW, **JSON_CODEC)
     memory = url.endswith(":memory:") or url == "sqlite://"
     pool = {} if memory else {"pool_size": SQLITE_POOL_SIZE, "max_overflow": SQLITE_POOL_OVERFLOW}
     engine = create_engine(url, connect_args={"check_same_thread": False}, **pool, **JSON_CODEC)
