@@ -118,3 +118,37 @@ def test_kn_drafts_above_deck_are_refused(client, stored_hull_id):
     """A KN draft above the deck (1 m) is a 422 naming params.drafts_m, checked at submit."""
     r = client.post("/api/v1/jobs", json={"kind": "kn", "params": {"hull_id": stored_hull_id, "drafts_m": [0.5, 2.0]}})
     assert r.status_code == 422 and "params.drafts_m" in r.json()["detail"]
+
+
+def test_gz_weather_criterion_is_evaluated_with_the_windage(client, stored_hull_id):
+    """IS Code 2.3 with ``weather`` (tests/physics/test_weather_case.py checks the numbers against
+    the wall-sided box in closed form): both rows evaluated, the area row's required/attained/margin
+    are the result's areas a, b and b - a exactly, the phi0 row is an at-most row with margin
+    limit - phi0; the curve assessed reaches to windward; B/d = 4 on this box is warned as outside
+    the roll formula's range. A windage the box cannot hold fails 2.3.1.2 with no phi0."""
+    res = run_job(client, "gz", gz_params(stored_hull_id, weather={"windage_area_m2": 3.0, "windage_lever_m": 0.8}))["result"]
+    rows = {r["id"]: r for r in res["criteria"]}
+    w = res["weather"]
+    area, phi0 = rows["is2008.2.3.weather"], rows["is2008.2.3.1.2.phi0"]
+    assert (area["required"], area["attained"]) == (w["area_a_m_rad"], w["area_b_m_rad"])
+    assert area["margin"] == pytest.approx(w["area_b_m_rad"] - w["area_a_m_rad"], abs=1e-15)
+    assert area["passed"] is w["area_ok"] and area["sense"] == "at_least"
+    assert phi0["sense"] == "at_most" and phi0["attained"] == w["phi0_deg"] and phi0["required"] == w["phi0_limit_deg"]
+    assert phi0["margin"] == pytest.approx(w["phi0_limit_deg"] - w["phi0_deg"], abs=1e-12)
+    assert all(r["passed"] is not None for r in res["criteria"] if r["code"].startswith("IMO 2008"))
+    assert min(w["heel_deg"]) <= w["phi_r_deg"] < 0
+    assert any("B/d" in m for m in res["warnings"])
+    heavy = run_job(client, "gz", gz_params(stored_hull_id, weather={"windage_area_m2": 5000.0, "windage_lever_m": 5.0}))
+    bad = {r["id"]: r for r in heavy["result"]["criteria"]}["is2008.2.3.1.2.phi0"]
+    assert bad["passed"] is False and bad["attained"] is None
+    assert heavy["result"]["criteria_summary"]["verdict"] == "fail"
+
+
+@pytest.mark.parametrize("mutate, field", [
+    (lambda p: p.update(weather={"windage_area_m2": -1.0, "windage_lever_m": 1.0}), "params.weather.windage_area_m2"),
+    (lambda p: p.update(weather={"windage_area_m2": 1.0}), "params.weather.windage_lever_m"),
+    (lambda p: p.update(weather={"windage_area_m2": 1.0, "windage_lever_m": 1.0, "wind_mps": 26}), "params.weather.wind_mps"),
+])
+def test_bad_weather_params_are_422_naming_the_field(client, stored_hull_id, mutate, field):
+    """A negative windage, a missing lever, an unknown field: a 4xx naming it; no job stored."""
+    assert_params_refused(client, "gz", mutated(gz_params(stored_hull_id), mutate), field)

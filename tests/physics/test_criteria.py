@@ -104,13 +104,14 @@ def test_is2008_gm0_at_threshold(factor, passes) -> None:
 
 
 def test_is2008_gm0_missing_and_weather_not_evaluated() -> None:
-    """GM0 None: row not evaluable with a note; the weather row (2.3) is always passed=None with its note."""
+    """GM0 None: row not evaluable with a note; without the windage the weather row (2.3) is passed=None
+    with its note."""
     rows = _is_rows(_sine_peak(50.0, 0.5), gm0=None)
     gm = _row(rows, "is2008.2.2.4.gm0")
     assert gm["passed"] is None and gm["margin"] is None and gm["note"]
     weather = _row(rows, "is2008.2.3.weather")
     assert weather["passed"] is None
-    assert weather["note"] == "requires windage area and lever; not evaluated"
+    assert weather["note"] == "requires the windage area and lever (give weather); not evaluated"
 
 
 def test_is2008_good_ship_summary_incomplete_only_for_weather() -> None:
@@ -122,7 +123,7 @@ def test_is2008_good_ship_summary_incomplete_only_for_weather() -> None:
     ]
     for r in rows:
         assert set(r) == {"id", "code", "paragraph", "title", "required", "attained", "unit",
-                          "margin", "passed", "note", "source_note"}
+                          "margin", "passed", "sense", "note", "source_note"}
     assert criteria_summary(rows) == {"n_pass": 6, "n_fail": 0, "n_not_evaluable": 1, "verdict": "incomplete"}
     assert criteria_summary(rows[:-1])["verdict"] == "pass"
 
@@ -219,7 +220,7 @@ def test_hsc_gm0_and_weather(factor, passes) -> None:
     rows = _hsc_rows(_sine_peak(40.0, 0.5), gm0=0.15 * factor)
     assert _row(rows, "hsc2000.annex8.gm0")["passed"] is passes
     weather = _row(rows, "hsc2000.annex8.weather")
-    assert weather["passed"] is None and weather["note"] == "requires windage area and lever; not evaluated"
+    assert weather["passed"] is None and weather["note"].startswith("not implemented")
     assert all("not verified against the IMO text" in r["source_note"] for r in rows)
 
 

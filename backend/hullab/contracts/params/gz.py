@@ -49,6 +49,20 @@ class AttitudeParams(BaseModel):
         return self
 
 
+class WeatherParams(BaseModel):
+    """The windage of the IS Code 2008 2.3 severe wind and rolling (weather) criterion; with it the
+    criterion is evaluated on the calm curve, extended to windward to phi0 - phi1."""
+
+    model_config = STRICT
+    windage_area_m2: float = Field(..., gt=0, le=1e6, description="A: projected lateral area of the ship and "
+                                   "deck cargo above the waterline [m^2]")
+    windage_lever_m: float = Field(..., gt=0, le=1e3, description="Z: from the centre of A to the centre of the "
+                                   "underwater lateral area, or about to half the draught [m]")
+    bilge_keel_area_m2: float = Field(0.0, ge=0, le=1e5, description="A_k: total area of the bilge keels (or "
+                                      "bar keel) [m^2], for the factor k of phi1")
+    sharp_bilge: bool = Field(False, description="a sharp bilge: k = 0.7")
+
+
 class GZParams(BaseModel):
     model_config = STRICT
     hull_id: HullId
@@ -63,6 +77,8 @@ class GZParams(BaseModel):
     wave: WaveParams | None = None
     attitude: AttitudeParams | None = None
     flooding_angle_deg: float | None = Field(None, gt=0, le=180)
+    weather: WeatherParams | None = Field(None, description="windage for the IS Code 2.3 weather criterion; "
+                                          "without it that row is not evaluated")
 
     @model_validator(mode="after")
     def _consistent(self):

@@ -33,6 +33,9 @@ class GZResult(ResultModel):
     units: dict[str, str]
     overlay: dict[str, Obj] | None = Field(None, description="calm, crest, trough, running, running_attitude or "
                                                              "dynamic_lift curves by name")
+    weather: Obj | None = Field(None, description="with weather: the IS Code 2.3 values (l_w1, l_w2 [m], phi0, "
+                                                 "phi1, phi2 [deg], areas a and b [m rad], T [s], s, r, X1, X2, k) "
+                                                 "and the curve, extended to windward, they were found on")
     attitude: Obj | None = Field(None, description="with attitude from captive: the solved running attitude "
                                                    "(speed, Fn, sinkage, trim, lift, moment, resistance) and "
                                                    "what each curve holds")

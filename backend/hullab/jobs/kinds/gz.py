@@ -1,7 +1,7 @@
 """Job kind ``gz``: a GZ curve with its derived values and the intact-stability criteria.
 
-Criteria (IS Code 2008 Part A 2.2, HSC Code monohull) are assessed on the calm-water curve, as
-the codes intend; with a wave the calm, crest and trough curves are returned side by side
+Criteria (IS Code 2008 Part A 2.2, and 2.3 when ``weather`` gives the windage; HSC Code
+monohull) are assessed on the calm-water curve, as the codes intend; with a wave the calm, crest and trough curves are returned side by side
 (seed 001 Figs. 8-10), and with a running attitude its curve beside the static one; solved from
 the captive database (``attitude.from: captive``), the curves at rest, at the running trim alone
 and with the dynamic lift (seed 000 section 5).
@@ -24,6 +24,7 @@ from hullab.physics.loading import Loading
 from hullab.physics.stability.criteria import criteria_summary, hsc_code_monohull, is_code_2008_general
 from hullab.physics.stability.derived import derived_quantities
 from hullab.physics.stability.gz import RunningAttitude, gz_curve
+from hullab.physics.stability.weather_case import weather_case
 from hullab.physics.waves import RegularWave
 
 from ...contracts.loading import floating_problems
@@ -74,7 +75,8 @@ def run(p: GZParams, ctx: JobContext) -> dict:
     calm = curves["calm"]
     primary = curves["crest"] if p.wave else curves.get("running", curves.get("dynamic_lift", calm))
     derived = _derived(calm, upright.gmt_m, p.flooding_angle_deg)
-    criteria = is_code_2008_general(derived, gm0_m=upright.gmt_m) + hsc_code_monohull(
+    weather = _weather(p, hull, loading, calm) if p.weather else None
+    criteria = is_code_2008_general(derived, gm0_m=upright.gmt_m, weather=weather) + hsc_code_monohull(
         derived, gm0_m=upright.gmt_m
     )
     result = primary.to_dict()
@@ -91,6 +93,9 @@ def run(p: GZParams, ctx: JobContext) -> dict:
         warnings=sorted(set(primary.warnings + calm.warnings + derived.get("warnings", []))),
         units={"heel_deg": "deg", "gz_m": "m", "kn_m": "m", "trim_deg": "deg", "draft_m": "m"},
     )
+    if weather is not None:
+        result["weather"] = weather
+        result["warnings"] = sorted(set(result["warnings"] + weather["warnings"]))
     if len(curves) > 1:
         result["overlay"] = {name: _curve_brief(c) for name, c in curves.items()}
     if solved is not None:
@@ -116,6 +121,18 @@ def _captive_attitude(p: GZParams, hull, loading, ctx):
     if not point.converged:
         raise InputError("attitude.speed_mps", point.warnings[0])
     return point, st
+
+
+def _weather(p: GZParams, hull, loading, calm) -> dict:
+    """IS Code 2.3 on the calm curve (at heels >= 0), extended to windward at the curve's own step."""
+    heel, gz = np.asarray(calm.heel_deg), np.asarray(calm.gz_m)
+    keep = heel >= 0
+    step = float(np.median(np.diff(heel))) if heel.size > 1 else p.heel_step_deg
+    w = p.weather
+    return weather_case(hull, loading, windage_area_m2=w.windage_area_m2, windage_lever_m=w.windage_lever_m,
+                        heel_deg=heel[keep], gz_m=gz[keep], deck_edge_angle_deg=calm.deck_edge_angle_deg,
+                        flooding_angle_deg=p.flooding_angle_deg, bilge_keel_area_m2=w.bilge_keel_area_m2,
+                        sharp_bilge=w.sharp_bilge, heel_step_deg=min(max(step, 0.25), 2.0), trim=p.trim)
 
 
 def _derived(curve, gm_m, flooding_angle_deg) -> dict:

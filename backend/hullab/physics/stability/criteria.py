@@ -47,8 +47,9 @@ _HSC_SOURCE = (
 _REL_TOL = 1e-9
 
 
-def is_code_2008_general(derived: dict[str, Any], *, gm0_m: float | None) -> list[dict[str, Any]]:
-    """IMO 2008 IS Code Part A 2.2 general criteria (+ 2.3 weather, listed as not evaluated).
+def is_code_2008_general(derived: dict[str, Any], *, gm0_m: float | None,
+                         weather: dict[str, Any] | None = None) -> list[dict[str, Any]]:
+    """IMO 2008 IS Code Part A 2.2 general criteria and 2.3 weather (not evaluated without ``weather``).
 
     Parameters
     ----------
@@ -56,6 +57,9 @@ def is_code_2008_general(derived: dict[str, Any], *, gm0_m: float | None) -> lis
         Output of :func:`~hullab.physics.stability.derived.derived_quantities`.
     gm0_m : float or None, m
         Initial metacentric height corrected for free surface (2.2.4). None: row not evaluable.
+    weather : dict or None
+        Output of :func:`~hullab.physics.stability.weather_case.weather_case` (the windage given);
+        None: the 2.3 row is listed as not evaluated.
 
     Returns
     -------
@@ -72,8 +76,47 @@ def is_code_2008_general(derived: dict[str, Any], *, gm0_m: float | None) -> lis
         *_shared_rows(derived, gm0_m, IS2008, _IS_SOURCE, 25.0,
                       {k: (f"is2008.{c}.{k}", c) for k, c in
                        (("area_30_40", "2.2.1"), ("gz_30", "2.2.2"), ("angle_gz_max", "2.2.3"), ("gm0", "2.2.4"))}),
-        _not_evaluated("is2008.2.3.weather", IS2008, "2.3", "Severe wind and rolling criterion (weather)", _IS_SOURCE),
+        *(_weather_rows(weather) if weather is not None else [_not_evaluated(
+            "is2008.2.3.weather", IS2008, "2.3", "Severe wind and rolling criterion (weather)", _IS_SOURCE)]),
     ]
+
+
+_WEATHER_SOURCE = (
+    "IS Code 2008 Part A 2.3 (P 504 Pa, l_w2 = 1.5 l_w1, phi2 = min(50 deg, phi_f, phi_c), the phi1 formula and "
+    "its X1, X2, k, s tables) as in docs/references/sgisc_modes.md section 4 [verified against two codes]; the "
+    "clause structure .1-.4 read in A.749(18) 3.2.2.1, the 16 deg / 0.8 deck-edge limit of .2 recalled"
+)
+
+
+def _weather_rows(w: dict[str, Any]) -> list[dict[str, Any]]:
+    """2.3.1.2 (phi0 at most min(16 deg, 0.8 deck-edge angle)) and 2.3.1.4 (area b at least area a). A ship
+    that never reaches the wind or the gust lever fails the row it cannot meet."""
+    phi0, limit = w.get("phi0_deg"), w["phi0_limit_deg"]
+    edge = w.get("deck_edge_angle_deg")
+    phi0_row = {
+        "id": "is2008.2.3.1.2.phi0", "code": IS2008, "paragraph": "2.3.1.2",
+        "title": "Heel under the steady wind φ0 (at most 16° and 0.8 × the deck-edge angle)",
+        "required": float(limit), "attained": None if phi0 is None else float(phi0), "unit": "deg",
+        "margin": None if phi0 is None else float(limit) - float(phi0), "passed": bool(w["phi0_ok"]),
+        "sense": "at_most", "source_note": _WEATHER_SOURCE,
+        "note": (f"l_w1 = P A Z/(g Δ) = {w['lw1_m']:.4g} m; deck-edge angle "
+                 + ("not found on the curve" if edge is None else f"{edge:.3g}°")
+                 + ("" if phi0 is not None else "; GZ never reaches l_w1: the ship does not hold the steady wind")),
+    }
+    a, b = w.get("area_a_m_rad"), w.get("area_b_m_rad")
+    phi2 = w.get("phi2_deg")
+    area_row = {
+        "id": "is2008.2.3.weather", "code": IS2008, "paragraph": "2.3.1.4",
+        "title": "Severe wind and rolling: area b ≥ area a", "required": None if a is None else float(a),
+        "attained": None if b is None else float(b), "unit": "m·rad",
+        "margin": None if a is None else float(b) - float(a), "passed": bool(w["area_ok"]), "sense": "at_least",
+        "source_note": _WEATHER_SOURCE,
+        "note": (f"φ1 = {w['phi1_deg']:.4g}° to windward (T {w['roll_period_s']:.4g} s, s {w['s']:.4g}, r {w['r']:.4g}, "
+                 f"X1 {w['X1']:.3g}, X2 {w['X2']:.3g}, k {w['k']:.3g}); l_w2 = {w['lw2_m']:.4g} m"
+                 + ("" if phi2 is None else f"; φ2 = {phi2:.3g}°")
+                 + ("" if a is not None else "; GZ never reaches l_w2: the ship does not hold the gust")),
+    }
+    return [phi0_row, area_row]
 
 
 def hsc_code_monohull(derived: dict[str, Any], *, gm0_m: float | None) -> list[dict[str, Any]]:
@@ -89,7 +132,8 @@ def hsc_code_monohull(derived: dict[str, Any], *, gm0_m: float | None) -> list[d
         *_shared_rows(derived, gm0_m, HSC2000, _HSC_SOURCE, 15.0,
                       {k: (f"hsc2000.annex8.{k}", f"Annex 8, intact ({c})") for k, c in
                        (("area_30_40", "b"), ("gz_30", "c"), ("angle_gz_max", "d"), ("gm0", "e"))}),
-        _not_evaluated("hsc2000.annex8.weather", HSC2000, "Annex 8, weather", "Weather criterion (P = 500·(Vw/26)² Pa)", _HSC_SOURCE),
+        _not_evaluated("hsc2000.annex8.weather", HSC2000, "Annex 8, weather", "Weather criterion (P = 500·(Vw/26)² Pa)", _HSC_SOURCE,
+                       "not implemented (the HSC Code's own wind and rolling procedure); not evaluated"),
     ]
 
 
@@ -174,16 +218,18 @@ def _row(
     return {
         "id": rid, "code": code, "paragraph": paragraph, "title": title,
         "required": None if required is None else float(required), "attained": attained,
-        "unit": unit, "margin": margin, "passed": passed, "note": note or "", "source_note": source_note,
+        "unit": unit, "margin": margin, "passed": passed, "sense": "at_least", "note": note or "",
+        "source_note": source_note,
     }
 
 
-def _not_evaluated(rid: str, code: str, paragraph: str, title: str, source_note: str) -> dict[str, Any]:
+def _not_evaluated(rid: str, code: str, paragraph: str, title: str, source_note: str,
+                   note: str = "requires the windage area and lever (give weather); not evaluated") -> dict[str, Any]:
     """A criterion this module cannot evaluate (weather): passed None, so the verdict stays incomplete."""
     return {
         "id": rid, "code": code, "paragraph": paragraph, "title": title, "required": None,
         "attained": None, "unit": "", "margin": None, "passed": None,
-        "note": "requires windage area and lever; not evaluated", "source_note": source_note,
+        "sense": "at_least", "note": note, "source_note": source_note,
     }
 
 

@@ -14,19 +14,14 @@ the GZ curve.
 
 from __future__ import annotations
 
-import math
 import time
 
-import numpy as np
 
 from ..hull.types import Hull
-from ..hydrostatics import hydrostatics
 from ..loading import Loading
 from . import sgisc_constants as K
-from .gz import gz_curve
 from .sgisc_levels import FAIL, PASS, LevelResult, Row, not_evaluated
-from .sgisc_ship import resolve_ship
-from .weather_criterion import roll_amplitude_deg, weather_criterion
+from .weather_case import weather_case
 
 _CONSTS = ("DS_APPLICABILITY", "DS_CRITERION", "DS_P", "DS_GUST", "DS_PHI2_MAX", "DS_PHI1_FORMULA", "DS_R_FORMULA",
            "DS_C_FORMULA", "DS_X1", "DS_X2", "DS_K", "DS_S_TABLE_TO_18S", "DS_RANGES")
@@ -47,24 +42,10 @@ def level1(hull: Hull, loading: Loading, *, windage_area_m2: float | None, winda
         return not_evaluated(1, f"{' and '.join(missing)} not given: the wind lever l_w1 = P A Z/(g Delta) needs the "
                                 "lateral windage area A and its lever Z", "sgisc.ds.level1",
                              "Level 1: weather criterion b ≥ a", constants=_CONSTS)
-    ship = resolve_ship(hull, loading, speed_mps=0.0)
-    p = ship.p
-    hs = hydrostatics(hull, p.draft_m, p.trim_deg, rho=loading.rho, geom=ship.geom)
-    common = dict(breadth_m=p.breadth_m, draft_m=p.draft_m, KG_m=p.KG_m, gm_m=p.gm_m, waterline_length_m=hs.lwl_m,
-                  block_coefficient=hs.cb, bilge_keel_area_m2=bilge_keel_area_m2, sharp_bilge=sharp_bilge)
-    phi1 = roll_amplitude_deg(**common, s_table=s_table)["phi1_deg"]
-    lo = -heel_step_deg * math.ceil((phi1 + 2.0) / heel_step_deg)
-    heels = np.arange(lo, 55.0 + 1e-9, heel_step_deg)
-    curve = gz_curve(hull, loading, heels)
-    warnings = list(ship.warnings) + list(curve.warnings)
-    ok = np.isfinite(curve.gz_m)
-    if not ok.all():
-        warnings.append(f"no balance at {int((~ok).sum())} heels: they are left out of the GZ curve")
-    res = weather_criterion(heels[ok], curve.gz_m[ok], displacement_kg=loading.rho * p.volume_m3,
-                            windage_area_m2=float(windage_area_m2), windage_lever_m=float(windage_lever_m),
-                            flooding_angle_deg=flooding_angle_deg, deck_edge_angle_deg=curve.deck_edge_angle_deg,
-                            s_table=s_table, **common)
-    warnings += res.pop("warnings")
+    res = weather_case(hull, loading, windage_area_m2=windage_area_m2, windage_lever_m=windage_lever_m,
+                       flooding_angle_deg=flooding_angle_deg, bilge_keel_area_m2=bilge_keel_area_m2,
+                       sharp_bilge=sharp_bilge, s_table=s_table, heel_step_deg=heel_step_deg)
+    warnings = res.pop("warnings")
     consts = _CONSTS + (("DS_K_SHARP",) if sharp_bilge else ()) + (
         ("DS_S_TABLE_FROM_20S",) if res["roll_period_s"] > 18.0 else ())
     fl_note = ("phi_f not given: phi2 = min(50 deg, phi_c)" if flooding_angle_deg is None
@@ -79,9 +60,7 @@ def level1(hull: Hull, loading: Loading, *, windage_area_m2: float | None, winda
             f"X1 {res['X1']:.3g}, X2 {res['X2']:.3g}, k {res['k']:.3g}); {fl_note}"),
     ]
     passed = res["passed"]
-    values = {**res, "displacement_kg": loading.rho * p.volume_m3, "windage_area_m2": float(windage_area_m2),
-              "windage_lever_m": float(windage_lever_m), "block_coefficient": hs.cb, "waterline_length_m": hs.lwl_m,
-              "heel_deg": [float(v) for v in heels[ok]], "gz_m": [float(v) for v in curve.gz_m[ok]]}
+    values = {k: v for k, v in res.items() if k not in ("breadth_m", "draft_m", "KG_m", "gm_m")}
     a, b = res["area_a_m_rad"], res["area_b_m_rad"]
     if a is None:
         reason = "GZ does not reach the wind lever" if res["phi0_deg"] is None else "GZ does not reach the gust lever"
