@@ -11,19 +11,11 @@ import math
 
 import numpy as np
 
+from hullab.physics.manoeuvring.metrics import crossing_time
+
 
 def _f(v) -> float | None:
     return float(f"{v:.6g}") if v is not None and math.isfinite(v) else None
-
-
-def _crossing_time(t: np.ndarray, change: np.ndarray, level: float) -> float | None:
-    above = np.flatnonzero(change >= level)
-    if not above.size:
-        return None
-    i = int(above[0])
-    if i == 0:
-        return float(t[0])
-    return float(t[i - 1] + (t[i] - t[i - 1]) * (level - change[i - 1]) / (change[i] - change[i - 1]))
 
 
 def turning_side(t: np.ndarray, psi: np.ndarray) -> dict:
@@ -35,7 +27,7 @@ def turning_side(t: np.ndarray, psi: np.ndarray) -> dict:
     tail = t >= t[-1] * 2 / 3
     rate = float(np.polyfit(t[tail], psi[tail], 1)[0]) if tail.sum() >= 3 else math.nan
     return {"direction": "starboard" if sign > 0 else "port", "heading_change_deg": _f(float(c[-1])),
-            **{f"time_to_{k}_deg_s": _f(_crossing_time(t, c, k)) for k in (90, 180, 360)},
+            **{f"time_to_{k}_deg_s": _f(crossing_time(t, c, k)) for k in (90, 180, 360)},
             "steady_yaw_rate_degps": _f(rate)}
 
 

@@ -31,6 +31,12 @@ def _at(series: np.ndarray, index: float) -> float:
     return float(np.interp(index, np.arange(len(series)), series))
 
 
+def crossing_time(t: np.ndarray, values: np.ndarray, level: float) -> float | None:
+    """The time at which ``values`` first reaches ``level`` (linear between samples); None if never."""
+    i = _crossing(values, level)
+    return None if i is None else _at(t, i)
+
+
 def turning(run: Run, L_m: float) -> dict:
     """Advance, transfer, tactical diameter and steady diameter [m] and over L, the speed loss
     (steady speed / approach speed); None with a reason when the turn did not get that far."""
