@@ -23,7 +23,6 @@ from typing import Callable
 
 import numpy as np
 
-from ..axes import up_vector
 from ..constants import G, WATER_DENSITY
 from ..equilibrium import float_upright, lever_moments
 from ..hull.types import Hull
@@ -32,6 +31,7 @@ from ..loading import Loading
 from ..section_integrals import StationGeometry, integrate
 from ..stability.gz import RunningAttitude
 from .interpolation import CaptiveForces
+from .pose import plane_about_g, rest_offset
 from .scaling import FroudeScaling
 
 _TOL = 1e-9
@@ -75,8 +75,7 @@ class Setup:
         return self.cond.upright.trim
 
     def plane(self, sinkage_m: float, trim_rad: float) -> tuple[np.ndarray, float]:
-        n = up_vector(0.0, trim_rad)
-        return n, float(n @ self.cond.g + self.d0 + sinkage_m)
+        return plane_about_g(self.cond.g, self.d0, sinkage_m, trim_rad)
 
     def dynamic(self, fn: float, trim_rad: float, sinkage_m: float) -> dict[str, float]:
         raw = self.forces.at(fn, math.degrees(trim_rad), self.scaling.sinkage_to_model(sinkage_m))
@@ -106,7 +105,7 @@ def setup(hull: Hull, loading: Loading, forces: CaptiveForces) -> Setup:
     db = forces.db
     scaling = FroudeScaling(scale=db.scale, water_model=db.water, water_ship=loading.water, rho_model=db.rho,
                             rho_ship=rho, length_m=rest.lwl_m, wetted_m2=rest.wetted_surface_m2)
-    d0 = float(cond.upright.c - cond.upright.n @ cond.g)
+    d0 = rest_offset(cond)
     warnings = [f"the captive database has no {name}: {what} taken as zero" for name, what in
                 (("Fz_N", "the dynamic lift"), ("My_Nm", "the dynamic trim moment")) if not forces.has(name)]
     return Setup(hull, geom, cond, d0, rho * G * cond.volume, rho, scaling, forces, warnings)

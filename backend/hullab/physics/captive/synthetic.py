@@ -28,7 +28,6 @@ import math
 
 import numpy as np
 
-from ..axes import up_vector
 from ..constants import G, WATER_DENSITY
 from ..equilibrium import float_upright, lcg_for_trim
 from ..hull.types import Hull
@@ -38,6 +37,7 @@ from ..resistance.friction import ittc1957
 from ..seakeeping.sections.maps import lewis_form
 from ..section_integrals import StationGeometry, integrate
 from .database import CaptiveDatabase
+from .pose import plane_about_g, rest_offset
 from .scaling import VISCOSITY
 
 #: Seed 000 Table 1: the test matrix.
@@ -78,13 +78,12 @@ def slender_body_database(hull: Hull, loading: Loading, cells, *, water: str = "
     cond = float_upright(hull, loading, geom)
     rho, nu = WATER_DENSITY[water], VISCOSITY[water]
     length = hydrostatics(hull, cond.draft_m, cond.trim_deg, rho=rho, geom=geom).lwl_m
-    d0 = cond.upright.c - cond.upright.n @ cond.g
+    d0 = rest_offset(cond)
     x = geom.x
     rows = []
     for fn, trim_deg, sink in cells:
         theta = math.radians(trim_deg)
-        n = up_vector(0.0, theta)
-        vol = integrate(geom, n, float(n @ cond.g + d0 + sink), details=True)
+        vol = integrate(geom, *plane_about_g(cond.g, d0, sink, theta), details=True)
         st = vol.stations
         depth = np.maximum(st.keel_depth, 0.0)
         m = section_added_mass(st.area, st.chord, depth, rho)
