@@ -33,7 +33,14 @@ class DynamicForces:
     left_range: list[str] = field(default_factory=list)
 
     def __post_init__(self):
-        self._fz, self._my = self.fz.tolist(), self.my.tolist()
+        # An axis with one value (a database at one trim, say) is doubled, so that every cell has
+        # a far corner and the interpolation needs no special case; its weight is always 0.
+        fz, my = np.asarray(self.fz, dtype=float), np.asarray(self.my, dtype=float)
+        self._single = [a.size == 1 for a in (self.froude, self.trim_deg, self.sinkage_m)]
+        for dim, single in enumerate(self._single):
+            if single:
+                fz, my = np.repeat(fz, 2, axis=dim), np.repeat(my, 2, axis=dim)
+        self._fz, self._my = fz.tolist(), my.tolist()
         self._axes = [a.tolist() for a in (self.froude, self.trim_deg, self.sinkage_m)]
         self._root_gl = math.sqrt(9.80665 * self.length_m)
         self._outside = False
@@ -68,17 +75,12 @@ class DynamicForces:
         j, b = self._locate(trims, math.degrees(trim_rad))
         k, c = self._locate(sinks, sinkage_m)
         out = []
-        for t in (self._fz, self._my):
-            def lerp(ii, jj):
-                row = t[ii][jj]
-                return row[k] + c * (row[k + 1] - row[k]) if len(row) > 1 else row[0]
-
-            def plane(ii):
-                lo = lerp(ii, j)
-                return lo + b * (lerp(ii, j + 1) - lo) if len(t[ii]) > 1 else lo
-
-            lo = plane(i)
-            out.append(factor * (lo + a * (plane(i + 1) - lo) if len(t) > 1 else lo))
+        for table in (self._fz, self._my):
+            corners = []
+            for ii in (i, i + 1):  # along sinkage, then trim, at both Froude numbers
+                lo, hi = (row[k] + c * (row[k + 1] - row[k]) for row in (table[ii][j], table[ii][j + 1]))
+                corners.append(lo + b * (hi - lo))
+            out.append(factor * (corners[0] + a * (corners[1] - corners[0])))
         return out[0], out[1]
 
 
