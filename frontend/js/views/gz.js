@@ -1,7 +1,9 @@
 // Stability view: loading form -> POST /api/v1/jobs {kind:"gz", params} -> poll
 // GET /api/v1/jobs/{id} every 300 ms (progress bar) -> GZ curve, criteria, derived values,
 // warnings; CSV from GET /api/v1/jobs/{id}/result.csv. The job id is kept in the URL
-// (#/hulls/{id}/gz/{job_id}) so a reload shows the same result.
+// (#/hulls/{id}/gz/{job_id}) so a reload shows the same result. With the optional windage
+// (params.weather) the job also assesses the IS Code 2.3 weather criterion; its result
+// (result.weather) is drawn as the Code's figure: GZ to windward, l_w1, l_w2, areas a and b.
 
 import { api } from "../core/api.js";
 import {
@@ -111,6 +113,27 @@ function buildForm(hull, p, L, xMid, schema) {
     givenRow, captiveRow);
   const fromCaptive = () => !!captive && attCaptive.checked;
 
+  // IS Code 2008 2.3 (severe wind and rolling): the windage A and lever Z, the bilge keels.
+  // Off by default; when on, params.weather is sent (else nothing, and the 2.3 row is not evaluated).
+  const wxOn = h("input", { type: "checkbox", id: "gz-wx-on", name: "weather_on" });
+  const freeboard = isNum(p.D) && isNum(T) && p.D > T ? p.D - T : null;
+  const wxAreaF = schemaField(schema, "weather.windage_area_m2", {
+    id: "gz-wx-area", label: "Windage area A",
+    placeholder: isNum(L) && isNum(freeboard) ? `e.g. ${fmt(L * freeboard, { sig: 3 })}` : undefined,
+  });
+  const wxLeverF = schemaField(schema, "weather.windage_lever_m", {
+    id: "gz-wx-lever", label: "Windage lever Z",
+    placeholder: isNum(p.D) ? `e.g. ${fmt(p.D / 2, { sig: 3 })}` : undefined,
+  });
+  const wxKeelF = schemaField(schema, "weather.bilge_keel_area_m2", { id: "gz-wx-keel", label: "Bilge-keel area Aₖ" });
+  const wxSharpF = schemaField(schema, "weather.sharp_bilge", { id: "gz-wx-sharp", label: "Sharp bilge (k = 0.7)" });
+  const wxFields = [wxAreaF, wxLeverF, wxKeelF, wxSharpF];
+  const wxBox = h("fieldset", { class: "sub-fieldset", id: "gz-weather", "data-field": "params.weather" },
+    h("legend", {}, h("label", {}, wxOn, " Weather criterion (IS Code 2.3)")),
+    h("div", { class: "row collapsible" }, wxAreaF, wxLeverF),
+    h("div", { class: "hint collapsible" }, "A: lateral area above the waterline. Z: from the centre of A to the centre of the underwater lateral area (about half the draught)."),
+    h("div", { class: "row collapsible" }, wxKeelF, wxSharpF));
+
   const submitBtn = h("button", { type: "submit", class: "btn primary", id: "gz-submit" }, "Compute GZ");
   const compareBtn = h("button", {
     type: "button", class: "btn", id: "gz-compare",
@@ -124,14 +147,17 @@ function buildForm(hull, p, L, xMid, schema) {
     heelGroup,
     waveBox,
     attBox,
+    wxBox,
     h("div", { class: "form-error", role: "alert", hidden: true }),
     h("div", { class: "actions" }, submitBtn, compareBtn));
 
   const syncBoxes = () => {
     waveBox.classList.toggle("off", !waveOn.checked);
     attBox.classList.toggle("off", !attOn.checked);
+    wxBox.classList.toggle("off", !wxOn.checked);
     waveBox.querySelectorAll(".collapsible input").forEach((i) => (i.disabled = !waveOn.checked));
     attBox.querySelectorAll(".collapsible input").forEach((i) => (i.disabled = !attOn.checked));
+    wxBox.querySelectorAll(".collapsible input").forEach((i) => (i.disabled = !wxOn.checked));
     givenRow.hidden = fromCaptive();
     if (captiveRow) captiveRow.hidden = !fromCaptive();
   };
@@ -154,6 +180,7 @@ function buildForm(hull, p, L, xMid, schema) {
     if (attOn.checked) waveOn.checked = false;
     syncBoxes();
   });
+  wxOn.addEventListener("change", syncBoxes);
   syncBoxes();
 
   const submitBusy = busyOf(submitBtn);
@@ -191,6 +218,8 @@ function buildForm(hull, p, L, xMid, schema) {
       attCaptive.checked = solved && !!speedF;
       attGiven.checked = !attCaptive.checked;
       if (params.attitude) fillSchemaFields(params, solved ? (speedF ? [speedF] : []) : attFields);
+      wxOn.checked = !!params.weather;
+      if (params.weather) fillSchemaFields(params, wxFields);
       syncBoxes();
     },
   };
@@ -218,7 +247,8 @@ function buildForm(hull, p, L, xMid, schema) {
 
     const params = { hull_id: hull.id, loading, water: ld.water, heels_deg: heels };
     // The free surface again (the loading card read it): checked against the contract's bound.
-    const fields = [fsF, trimF, ...(waveOn.checked ? waveFields : []), ...(attOn.checked ? (fromCaptive() ? [speedF] : attFields) : [])];
+    const fields = [fsF, trimF, ...(waveOn.checked ? waveFields : []), ...(attOn.checked ? (fromCaptive() ? [speedF] : attFields) : []),
+      ...(wxOn.checked ? wxFields : [])];
     if (!readSchemaFields(params, fields)) return null;
     if (attOn.checked && fromCaptive()) params.attitude = { from: "captive", speed_mps: params.attitude.speed_mps };
     return { kind: "gz", params };
@@ -301,8 +331,19 @@ export function renderResult(res, jobId, job) {
   // Criteria
   nodes.push(h("section", { class: "card", id: "criteria-card" },
     h("div", { class: "card-head" }, h("div", {}, h("h3", {}, "Stability criteria"),
-      h("div", { class: "sub" }, [res.criteria_basis ? `Assessed on the ${res.criteria_basis}. ` : "", "Margin = attained − required; green passes, red fails, grey not evaluated."].join("")))),
+      h("div", { class: "sub" }, [res.criteria_basis ? `Assessed on the ${res.criteria_basis}. ` : "",
+        "A positive margin passes: margin = attained − required for a minimum (≥), required − attained for a maximum (≤); green passes, red fails, grey not evaluated."].join("")))),
     crit.length ? criteriaTable(crit) : h("p", { class: "muted" }, "No criteria were evaluated for this condition.")));
+
+  // IS Code 2.3 weather criterion (only with params.weather)
+  if (res.weather && typeof res.weather === "object") {
+    const wx = weatherCard(res.weather);
+    nodes.push(wx.card);
+    if (wx.ready) {
+      readies.push(wx.ready);
+      plots.push(wx.plotEl);
+    }
+  }
 
   // Derived + equilibrium side by side
   const mainDerived = Object.fromEntries(DERIVED_ORDER.filter((k) => k in der).map((k) => [k, der[k]]));
@@ -478,6 +519,13 @@ function drawAttitude(card, heel, kn, drafts, trims) {
   return renderPlot(card.plotEl, traces, layout);
 }
 
+/** The Required cell: "≥ v" for a minimum (sense at_least), "≤ v" for a maximum (at_most). */
+function requiredText(c) {
+  const v = fmt(c.required);
+  if (v === DASH) return v;
+  return `${c.sense === "at_most" ? "≤" : "≥"} ${v}`;
+}
+
 function criteriaTable(crit) {
   const rows = [];
   let code = undefined;
@@ -492,7 +540,7 @@ function criteriaTable(crit) {
     rows.push(h("tr", { class: cls, "data-criterion": c.id ?? "" },
       h("td", { class: "ref", title: c.source_note || null }, c.paragraph ? `§ ${c.paragraph}` : DASH),
       h("td", {}, h("div", {}, c.title || c.id || DASH), c.note ? h("div", { class: "note" }, c.note) : null),
-      h("td", { class: "num" }, fmt(c.required)),
+      h("td", { class: "num" }, requiredText(c)),
       h("td", { class: "num" }, fmt(c.attained)),
       h("td", { class: "num" }, fmt(c.margin)),
       h("td", { class: "unit" }, unit),
@@ -504,4 +552,229 @@ function criteriaTable(crit) {
       h("th", { class: "num" }, "Required"), h("th", { class: "num" }, "Attained"), h("th", { class: "num" }, "Margin"),
       h("th", {}, "Unit"), h("th", {}, "Result"))),
     h("tbody", {}, rows));
+}
+
+
+// ---------- IS Code 2.3: severe wind and rolling ----------
+
+const SUB = /([A-Za-zφ])_([A-Za-z0-9]+)/g;
+
+/** A fixed label with "l_w1"-style subscripts as nodes (l, <sub>w1</sub>) for h(). */
+function subNodes(text) {
+  const out = [];
+  let last = 0;
+  for (const m of text.matchAll(SUB)) {
+    out.push(text.slice(last, m.index + 1), h("sub", {}, m[2]));
+    last = m.index + m[0].length;
+  }
+  out.push(text.slice(last));
+  return out;
+}
+
+/** The same label for Plotly (which reads <sub>); only the view's own fixed names go through it. */
+const plotSub = (text) => text.replace(SUB, "$1<sub>$2</sub>");
+
+/** y of the polyline (xs, ys) at x, by linear interpolation (null outside it). */
+function interpAt(xs, ys, x) {
+  if (!xs.length || x < xs[0] || x > xs[xs.length - 1]) return null;
+  for (let i = 0; i < xs.length - 1; i++) {
+    if (x <= xs[i + 1]) {
+      const t = xs[i + 1] === xs[i] ? 0 : (x - xs[i]) / (xs[i + 1] - xs[i]);
+      return ys[i] + t * (ys[i + 1] - ys[i]);
+    }
+  }
+  return ys[ys.length - 1];
+}
+
+/** The closed polygon between the sampled GZ curve and the level `lever` from x0 to x1: along
+ * the curve (interpolated at the ends, GZ at an intercept taken as the lever itself), then back
+ * along the lever. null when the curve does not cover [x0, x1]. */
+function bandPolygon(xs, ys, x0, x1, lever, { atLever0 = false, atLever1 = false } = {}) {
+  if (!(x1 > x0)) return null;
+  const y0 = atLever0 ? lever : interpAt(xs, ys, x0);
+  const y1 = atLever1 ? lever : interpAt(xs, ys, x1);
+  if (!isNum(y0) || !isNum(y1)) return null;
+  const px = [x0];
+  const py = [y0];
+  xs.forEach((x, i) => {
+    if (x > x0 && x < x1) {
+      px.push(x);
+      py.push(ys[i]);
+    }
+  });
+  px.push(x1, x1, x0, x0);
+  py.push(y1, lever, lever, y0);
+  return { x: px, y: py };
+}
+
+/** Where to write a band's letter: at the band's height-weighted mean heel, half-way between the
+ * curve and the lever there (the polygon of bandPolygon: curve points, then x1, x1, x0, x0). */
+function labelSpot(poly) {
+  const n = poly.x.length - 3; // the curve part: points 0 .. n-1
+  const lever = poly.y[n];
+  let sw = 0;
+  let sx = 0;
+  for (let i = 0; i < n; i++) {
+    const w = Math.abs(poly.y[i] - lever);
+    sw += w;
+    sx += w * poly.x[i];
+  }
+  const x = sw > 0 ? sx / sw : (poly.x[0] + poly.x[n - 1]) / 2;
+  const y = interpAt(poly.x.slice(0, n), poly.y.slice(0, n), x);
+  return { x, y: isNum(y) ? (lever + y) / 2 : lever };
+}
+
+const WX_ROWS = [
+  // [key, label, unit, sig]
+  ["lw1_m", "l_w1 steady wind lever = P A Z / (g Δ)", "m", 4],
+  ["lw2_m", "l_w2 gust lever = 1.5 l_w1", "m", 4],
+  ["phi0_deg", "φ_0 heel under the steady wind", "deg", 3],
+  ["phi0_limit_deg", "φ_0 limit: min(16°, 0.8 × deck-edge angle)", "deg", 3],
+  ["phi1_deg", "φ_1 roll amplitude to windward", "deg", 3],
+  ["phi_r_deg", "φ_r = φ_0 − φ_1 (to windward)", "deg", 3],
+  ["phi_e_deg", "φ_e first intercept of GZ with l_w2", "deg", 3],
+  ["phi_c_deg", "φ_c second intercept of GZ with l_w2", "deg", 3],
+  ["phi2_deg", "φ_2 = min(50°, φ_f, φ_c)", "deg", 3],
+  ["area_a_m_rad", "Area a (φ_r to φ_e, below l_w2)", "m·rad", 4],
+  ["area_b_m_rad", "Area b (φ_e to φ_2, above l_w2)", "m·rad", 4],
+  ["roll_period_s", "T roll period = 2 C B / √GM", "s", 4],
+  ["C", "C = 0.373 + 0.023 B/d − 0.043 L/100", "–", 4],
+  ["s", "s wave steepness (from T)", "–", 4],
+  ["r", "r = 0.73 + 0.6 OG/d", "–", 4],
+  ["OG_m", "OG = KG − d", "m", 4],
+  ["X1", "X_1 (from B/d)", "–", 3],
+  ["X2", "X_2 (from C_B)", "–", 3],
+  ["k", "k (bilge keels)", "–", 3],
+  ["keel_ratio", "Keel ratio 100 A_k / (L B)", "–", 3],
+  ["B_over_d", "B/d", "–", 4],
+];
+const WX_SHIP = [
+  ["windage_area_m2", "A windage area", "m²"],
+  ["windage_lever_m", "Z windage lever", "m"],
+  ["displacement_kg", "Δ displacement", "kg"],
+  ["waterline_length_m", "L waterline length", "m"],
+  ["breadth_m", "B breadth", "m"],
+  ["draft_m", "d draught", "m"],
+  ["KG_m", "KG", "m"],
+  ["gm_m", "GM", "m"],
+  ["block_coefficient", "C_B block coefficient", "–"],
+  ["deck_edge_angle_deg", "Deck-edge angle", "deg"],
+  ["flooding_angle_deg", "φ_f flooding angle", "deg"],
+];
+
+function wxTable(w, rows, id) {
+  return h("table", { class: "kv", id },
+    h("thead", {}, h("tr", {}, h("th", { scope: "col" }, "Quantity"), h("th", { scope: "col", class: "num" }, "Value"), h("th", { scope: "col" }, "Unit"))),
+    h("tbody", {}, rows.map(([k, label, unit, sig]) => {
+      const v = w[k];
+      const cell = h("td", { class: "num" }, fmt(v, { sig: sig || 4 }));
+      if (k.endsWith("_kg") && isNum(v) && Math.abs(v) >= 1e4) cell.append(h("span", { class: "alt" }, ` (${fmt(v / 1000)} t)`));
+      return h("tr", { "data-key": k }, h("th", { scope: "row" }, subNodes(label)), cell, h("td", { class: "unit" }, unit));
+    })));
+}
+
+/** The weather criterion's card: the Code's figure, its values, the particulars used, its warnings. */
+function weatherCard(w) {
+  const heel = arr(w.heel_deg);
+  const gz = arr(w.gz_m);
+  const verdict = w.passed === true ? "pass" : w.passed === false ? "fail" : "na";
+  const badge = h("span", { class: `badge ${verdict}`, id: "gz-weather-verdict" }, verdict === "pass" ? "PASS" : verdict === "fail" ? "FAIL" : "n/a");
+  const pc = plotCard({
+    id: "gz-weather-plot", title: "Severe wind and rolling (IS Code 2.3)", height: 440,
+    subtitle: subNodes("The steady wind l_w1 heels the ship to φ_0; it rolls φ_1 to windward, to φ_r = φ_0 − φ_1; the gust l_w2 then acts. "
+      + "Passes when φ_0 ≤ its limit and area b ≥ area a (calm-water GZ, extended to windward)."),
+    extraButtons: [badge],
+  });
+  pc.card.id = "gz-weather-card";
+  pc.card.classList.add("weather-card");
+  const notes = [];
+  let ready = null;
+  if (heel.length > 1 && gz.length === heel.length) {
+    const drawn = drawWeather(pc, w, heel, gz);
+    ready = drawn.ready;
+    notes.push(...drawn.notes);
+  } else {
+    pc.plotEl.append(h("p", { class: "empty" }, "The result holds no weather curve."));
+  }
+  if (notes.length) pc.card.append(h("ul", { class: "warnings", id: "gz-weather-notes" }, notes.map((n) => h("li", {}, subNodes(n)))));
+  const warns = arr(w.warnings);
+  pc.card.append(h("div", { class: "grid two" },
+    h("div", {}, h("h4", {}, "Weather criterion values"), wxTable(w, WX_ROWS, "gz-weather-table")),
+    h("div", {},
+      h("h4", {}, "Ship particulars used"), wxTable(w, WX_SHIP, "gz-weather-ship"),
+      warns.length ? h("div", { id: "gz-weather-warnings" }, h("h4", {}, `Warnings (${warns.length})`),
+        h("ul", { class: "warnings" }, warns.map((x) => h("li", {}, typeof x === "string" ? x : (x.message || x.detail || JSON.stringify(x)))))) : null)));
+  return { card: pc.card, plotEl: pc.plotEl, ready };
+}
+
+function drawWeather(card, w, heel, gz) {
+  const notes = [];
+  const xMin = Math.min(...heel);
+  const xMax = Math.max(...heel);
+  const { lw1_m: lw1, lw2_m: lw2, phi0_deg: phi0, phi_r_deg: phiR, phi_e_deg: phiE, phi2_deg: phi2 } = w;
+  const traces = [{
+    x: heel, y: gz, type: "scatter", mode: "lines", name: "GZ (calm water)", legendrank: 1,
+    line: { color: COLORS.main, width: 2.6 }, hovertemplate: "GZ<br>φ = %{x:.1f}°<br>GZ = %{y:.4f} m<extra></extra>",
+  }];
+  const level = (v, name, color, dash) => traces.push({
+    x: [xMin, xMax], y: [v, v], type: "scatter", mode: "lines", name: `${plotSub(name)} = ${fmt(v, { sig: 3 })} m`, legendrank: traces.length + 1,
+    line: { color, width: 1.6, dash }, hovertemplate: `${plotSub(name)} = ${fmt(v)} m<extra></extra>`, csv: false,
+  });
+  if (isNum(lw1)) level(lw1, "l_w1", COLORS.aft, "dash");
+  if (isNum(lw2)) level(lw2, "l_w2", COLORS.crest, "solid");
+  // Areas a and b, between the sampled curve and l_w2 (shading only: the areas are the API's),
+  // drawn under the curve and the levers (first in the data), listed after them in the legend.
+  const shading = [];
+  const shade = (poly, name, fill) => shading.push({
+    x: poly.x, y: poly.y, type: "scatter", mode: "lines", fill: "toself", fillcolor: fill, name, legendrank: 10 + shading.length,
+    line: { width: 0 }, hoverinfo: "skip", csv: false,
+  });
+  const areas = [];
+  if (!isNum(lw2)) notes.push("No gust lever l_w2: areas a and b are not drawn.");
+  else if (!isNum(phi0)) notes.push("GZ never reaches the steady wind lever l_w1 (no φ_0): φ_r, and so areas a and b, are not defined.");
+  else if (!isNum(phiE)) notes.push("GZ never reaches the gust lever l_w2 (no φ_e): areas a and b are not defined.");
+  else {
+    const a = isNum(phiR) ? bandPolygon(heel, gz, phiR, phiE, lw2, { atLever1: true }) : null;
+    if (a) {
+      shade(a, `area a = ${fmt(w.area_a_m_rad, { sig: 3 })} m·rad`, "rgba(192,57,43,0.28)");
+      areas.push({ text: "a", ...labelSpot(a), color: COLORS.crest });
+    } else notes.push(isNum(phiR) ? `The curve does not cover φ_r = ${fmt(phiR, { sig: 3 })}° to φ_e: area a is not drawn.` : "No φ_r: area a is not drawn.");
+    const b = isNum(phi2) ? bandPolygon(heel, gz, phiE, phi2, lw2, { atLever0: true, atLever1: isNum(w.phi_c_deg) && Math.abs(phi2 - w.phi_c_deg) < 1e-9 }) : null;
+    if (b) {
+      shade(b, `area b = ${fmt(w.area_b_m_rad, { sig: 3 })} m·rad`, "rgba(46,139,87,0.28)");
+      areas.push({ text: "b", ...labelSpot(b), color: COLORS.trough });
+    } else notes.push(isNum(phi2) ? (phi2 > phiE ? "The curve does not reach φ_2: area b is not drawn." : "φ_2 is not beyond φ_e: area b is zero.") : "No φ_2: area b is not drawn.");
+  }
+  // Vertical markers, their labels staggered at the top where they are close together.
+  const marks = [
+    [phiR, "φ_r", COLORS.crest, "dot"], [phi0, "φ_0", COLORS.aft, "dash"], [phiE, "φ_e", COLORS.muted, "dot"], [phi2, "φ_2", COLORS.trough, "dash"],
+  ].filter(([x]) => isNum(x)).sort((p, q) => p[0] - q[0]);
+  const shapes = [];
+  const annotations = [];
+  const lastAt = [];
+  const near = (xMax - xMin) * 0.06;
+  for (const [x, name, color, dash] of marks) {
+    let lv = 0;
+    while (lv < lastAt.length && x - lastAt[lv] < near) lv++;
+    lastAt[lv] = x;
+    shapes.push({ type: "line", x0: x, x1: x, yref: "paper", y0: 0, y1: 1, line: { color, width: 1.3, dash } });
+    annotations.push({ x, yref: "paper", y: 1 - 0.065 * lv, text: `${plotSub(name)} ${fmt(x, { sig: 3 })}°`, showarrow: false, xanchor: "left", yanchor: "top", xshift: 3,
+      font: { size: 11, color }, bgcolor: "rgba(255,255,255,0.8)" });
+  }
+  // Head room above the curve for the staggered marker labels.
+  const ys = [...gz, 0, ...[lw1, lw2].filter(isNum)];
+  const yLo = Math.min(...ys);
+  const yHi = Math.max(...ys);
+  const span = yHi - yLo || 1;
+  const yRange = [yLo - 0.05 * span, yHi + (0.08 + 0.065 * lastAt.length) * span];
+  for (const a of areas) annotations.push({ x: a.x, y: a.y, text: `<b>${a.text}</b>`, showarrow: false, font: { size: 15, color: a.color } });
+  const layout = baseLayout({
+    margin: { l: 64, r: 24, t: 30, b: 52 },
+    xaxis: { title: axisTitle("Heel angle φ [deg] (negative: to windward)"), range: [xMin, xMax], dtick: 10, zeroline: true, zerolinecolor: "#6b7785" },
+    yaxis: { title: axisTitle("Righting lever GZ, wind heeling levers l<sub>w</sub> [m]"), range: yRange, zeroline: true, zerolinewidth: 1.5, zerolinecolor: "#6b7785" },
+    shapes,
+    annotations,
+  });
+  card.setCsv(() => ({ filename: "gz_weather_curve.csv", text: toCsv(["heel_deg", "gz_m"], heel.map((x, i) => [x, gz[i]])) }));
+  return { ready: renderPlot(card.plotEl, [...shading, ...traces], layout), notes };
 }
