@@ -9,6 +9,8 @@ recommendation posted as it is.
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from hullab.physics.hull.library import demo_hulls
@@ -27,7 +29,8 @@ def kvlcc2_id(database) -> int:
 def test_zigzag_study_finds_the_rudder_offset(client, kvlcc2_id):
     """Checks: the synth CSV's header; iteration 0 fits psi_start_deg only; the diagnosis ranks
     manoeuvre.rudder_offset first (missing_effect) with delta0 within 5 % of 1 deg and recommends
-    adding it; iteration 1's RMSE is below half of iteration 0's."""
+    adding it; iteration 1's RMSE is below half of iteration 0's, and its track (model beside the
+    record's x_m, y_m, one point per time) ends nearer the record's than iteration 0's."""
     r = client.post("/api/v1/synth", json={"hull_id": kvlcc2_id, "kind": "manoeuvre", "conditions": COND,
                                           "hidden": HIDDEN, "noise_std": 0.2, "seed": 1})
     assert r.status_code == 202, r.text
@@ -59,3 +62,11 @@ def test_zigzag_study_finds_the_rudder_offset(client, kvlcc2_id):
     assert wait_for_job(client, r.json()["job_id"], 120)["status"] == "succeeded"
     its = client.get(f"/api/v1/studies/{study_id}").json()["iterations"]
     assert its[1]["metrics"]["rmse"] < 0.5 * its[0]["metrics"]["rmse"]
+    ends = []
+    for it in its:
+        (track,) = it["tracks"]
+        n = len(track["time_s"])
+        assert all(len(track[k]) == n for k in ("model_x_m", "model_y_m", "measured_x_m", "measured_y_m"))
+        ends.append(math.hypot(track["model_x_m"][-1] - track["measured_x_m"][-1],
+                               track["model_y_m"][-1] - track["measured_y_m"][-1]))
+    assert ends[1] < ends[0]

@@ -24,6 +24,7 @@ from hullab.physics.errors import InputError
 from hullab.physics.hull.library import demo_hulls
 from hullab.workbench.iteration import run_iteration
 from hullab.workbench.kinds import model_for
+from hullab.workbench.model import Measurement
 from hullab.workbench.synth import synthesize
 from tests.physics.validation_helpers import diagnosed
 
@@ -150,3 +151,38 @@ def test_classical_table_reads_overshoots_and_turning_times():
     assert 0 < side["time_to_90_deg_s"] < side["time_to_180_deg_s"]
     assert side["time_to_360_deg_s"] is None and side["heading_change_deg"] < 360  # 25 L/U: 317 deg
     assert turn["measured"]["time_to_180_deg_s"] == pytest.approx(side["time_to_180_deg_s"], rel=0.02)
+
+
+def _track_gap(track) -> float:
+    """The largest distance between the model's and the record's positions [m]."""
+    dx = np.array(track["model_x_m"], dtype=float) - np.array(track["measured_x_m"], dtype=float)
+    dy = np.array(track["model_y_m"], dtype=float) - np.array(track["measured_y_m"], dtype=float)
+    return float(np.nanmax(np.hypot(dx, dy)))
+
+
+def test_the_model_track_is_drawn_in_the_records_frame_and_closes_on_the_truth():
+    """The iteration's track: the truth's own x_m, y_m beside the model's at the record's times.
+    Without hidden effects the model's track lies within 0.5 % of L of the truth's over the whole
+    35 deg turn (the two integrators; measured 0.22 % of L, 0.7 m in some 9 km run); with the yaw damping hidden (N'_r x 1.3, noise-free) the base
+    model's track is off by more than 5 % of L, and adding the effect at its value cuts the gap
+    to a tenth. A compass heading of 30 deg on the approach leaves the track in the record's frame
+    (x along the approach course) where it was."""
+    model = model_for("manoeuvre")
+    L = KVLCC2.length
+    clean = synthesize(KVLCC2, "manoeuvre", TURN, {}, noise_relative=0.0)
+    prep = model.prepare(KVLCC2, TURN, clean)
+    _, out = run_iteration(model, prep, ())
+    (track,) = out["tracks"]
+    assert track["measured_x_m"][0] == pytest.approx(float(clean.extra["x_m"][0]))
+    assert _track_gap(track) < 0.005 * L
+    hidden = {"manoeuvre.yaw_damping": {"n_r_scale": 1.3}}
+    truth = synthesize(KVLCC2, "manoeuvre", TURN, hidden, noise_relative=0.0)
+    prep = model.prepare(KVLCC2, TURN, truth)
+    base, out0 = run_iteration(model, prep, ())
+    _, out1 = run_iteration(model, prep, ("manoeuvre.yaw_damping",), start={**base.values, "n_r_scale": 1.3})
+    gap0, gap1 = _track_gap(out0["tracks"][0]), _track_gap(out1["tracks"][0])
+    assert gap0 > 0.05 * L and gap1 < 0.1 * gap0
+    compass = Measurement(clean.kind, clean.x_name, clean.y_name, clean.x, clean.y + 30.0, clean.extra)
+    prep = model.prepare(KVLCC2, TURN, compass)
+    _, out = run_iteration(model, prep, ())
+    assert _track_gap(out["tracks"][0]) < 0.005 * L

@@ -17,7 +17,7 @@ from hullab.workbench.measurements import COLUMNS
 #: Fields of an iteration job's result copied into the iteration's view.
 ITERATION_RESULT_FIELDS = ("parameters", "parameter_rows", "metrics", "regimes", "curves", "effect_titles",
                            "x_name", "y_name", "x_unit", "y_unit", "compares", "fit", "warnings", "classical",
-                           "particulars", "damping", "measured_apart")
+                           "tracks", "particulars", "damping", "measured_apart")
 
 
 def _job_state(job: Job | None) -> dict[str, Any]:

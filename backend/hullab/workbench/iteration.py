@@ -17,6 +17,11 @@ def _thin_index(n: int, limit: int = MAX_PLOT_POINTS) -> np.ndarray:
     return np.arange(0, n, max(1, -(-n // limit)))
 
 
+def _listed(tracks: dict | list[dict] | None) -> list[dict] | None:
+    """A kind's one track (a study of one record) as the records' list."""
+    return [tracks] if isinstance(tracks, dict) else tracks
+
+
 def particulars(prep) -> dict | None:
     """What a roll study's header shows: GM [m] and the dry roll period 2 pi / w0 [s] (I44 = m kxx^2,
     no added inertia), of the first record; None for other kinds."""
@@ -72,6 +77,7 @@ def evaluate(model: KindModel, prep, fitres: FitResult) -> dict:
         "x_name": model.x_name, "y_name": model.y_name, "x_unit": model.x_unit, "y_unit": model.y_unit,
         "compares": "envelope" if model.compares_envelope else "signal",
         "classical": model.classical(prep, np.asarray(fitres.prediction, dtype=float)),
+        "tracks": _listed(model.track(prep, fitres.effects, fitres.values)),
         "fit": {"success": fitres.success, "message": fitres.message, "evaluations": fitres.evaluations,
                 "at_bound": fitres.at_bound},
         "warnings": list(getattr(prep, "warnings", [])),

@@ -93,6 +93,11 @@ class KindModel(ABC):
         decrement and period against amplitude), or None where the kind has none."""
         return None
 
+    def track(self, prep, effects: tuple[str, ...], values: dict[str, float]) -> dict | None:
+        """The plan-view track of the model (and of the record, when it has one) at the record's
+        times, for kinds that move the ship over the sea (manoeuvres); None for the others."""
+        return None
+
     def doubtful(self, prep, effect_id: str) -> str | None:
         """Why ``effect_id`` is physically doubtful under this study's conditions, if it is
         (e.g. dry friction on a free-floating model): such a winner is flagged, and a look-alike

@@ -132,6 +132,13 @@ class RecordsModel(KindModel):
             return None
         return [{**row, "label": label} for label, rows in zip(prep.labels, tables) for row in rows]
 
+    def track(self, prep: RecordsPrep, effects: tuple[str, ...], values: dict[str, float]) -> list[dict] | None:
+        """Each record's track (with its label), or None when the kind draws none."""
+        tracks = [self.inner.track(p, effects, self._values_of(values, i)) for i, p in enumerate(prep.preps)]
+        if all(t is None for t in tracks):
+            return None
+        return [{**t, "label": label} for label, t in zip(prep.labels, tracks) if t is not None]
+
     def extra_metrics(self, prep: RecordsPrep, yhat: np.ndarray) -> dict:
         """Each record's metrics (with its label), beside the overall ones."""
         observed = self.observed(prep)

@@ -28,6 +28,11 @@ class StudyIterationResult(ResultModel):
     classical: list[Obj] | None = Field(description="decays: decrement and period against mean amplitude; manoeuvres: "
                                                       "a turning circle's times and steady rate or a zig-zag's overshoots")
     fit: Obj = Field(description="success, message, evaluations, at_bound")
+    tracks: list[Obj] | None = Field(None, description="manoeuvres: per record (label), the plan-view track at the "
+                                                        "record's times: time_s [s], model_x_m, model_y_m [m] and, "
+                                                        "when the record has them, measured_x_m, measured_y_m [m], in "
+                                                        "the record's frame (x along the approach course, y to "
+                                                        "starboard)")
     warnings: list[str]
     particulars: Obj | None = Field(None, description="roll studies: GM_m [m] and dry_roll_period_s [s]")
     damping: Obj | None = Field(None, description="roll decays: B44_eq [N m s], zeta and B^ against amplitude, "

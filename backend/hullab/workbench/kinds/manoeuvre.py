@@ -54,6 +54,8 @@ MAX_SAMPLES = 3000
 #: track is good to a few tenths; more room lets the start absorb what a missing effect does.
 START_BAND_DEG = 2.0
 _CACHE_SIZE = 64
+#: At most this many points of each track are returned (the plot needs no more).
+TRACK_POINTS = 1500
 
 
 def mmg_groups(conditions: dict) -> dict:
@@ -221,6 +223,30 @@ class ManoeuvreModel(KindModel):
     def classical(self, prep: ManoeuvrePrep, yhat: np.ndarray) -> list[dict]:
         return [manoeuvre_table(prep.t, prep.measurement.y, np.asarray(yhat, dtype=float), prep.settings["type"],
                                 prep.settings["heading_change_deg"])]
+
+
+    def track(self, prep: ManoeuvrePrep, effects: tuple[str, ...], v: dict[str, float]) -> dict:
+        """The model's track at the record's times, in the record's frame: the simulation starts on
+        the approach course (x ahead, y to starboard), turned by the fitted start heading's offset
+        from the first reading and moved to the record's first position (the origin without one)."""
+        run = simulate(with_effects(prep.model, effects, v), prep.settings["speed"], prep.manoeuvre,
+                       n=prep.settings["rps"])
+        xs = np.interp(prep.t, run.time_s, run.x_m, right=np.nan)
+        ys = np.interp(prep.t, run.time_s, run.y_m, right=np.nan)
+        turn = math.radians(v["psi_start_deg"] - float(prep.measurement.y[0]))
+        extra = prep.measurement.extra
+        measured = "x_m" in extra and "y_m" in extra
+        x0, y0 = (float(extra["x_m"][0]), float(extra["y_m"][0])) if measured else (0.0, 0.0)
+        idx = np.arange(0, prep.t.size, max(1, -(-prep.t.size // TRACK_POINTS)))
+
+        def listed(a: np.ndarray) -> list[float | None]:
+            return [float(x) if math.isfinite(x) else None for x in a[idx]]
+
+        return {"time_s": listed(prep.t),
+                "model_x_m": listed(x0 + xs * math.cos(turn) - ys * math.sin(turn)),
+                "model_y_m": listed(y0 + xs * math.sin(turn) + ys * math.cos(turn)),
+                "measured_x_m": listed(extra["x_m"]) if measured else None,
+                "measured_y_m": listed(extra["y_m"]) if measured else None}
 
 
 def _final_change(y: np.ndarray, yhat: np.ndarray) -> float | None:
