@@ -8,6 +8,7 @@ are not skipped, because CI installs the package.
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 from pathlib import Path
@@ -92,6 +93,15 @@ def pytest_collection_modifyitems(items):
     for item in items:
         if "tests/browser" in str(item.fspath).replace(os.sep, "/"):
             item.add_marker(pytest.mark.browser)
+
+
+def fmt(v: float, sig: int = 4) -> str:
+    """The page's number format (ui.js fmt): `sig` significant digits, thousands grouped."""
+    a = abs(v)
+    if a >= 10**sig:
+        return f"{round(v):,}"
+    digits = max(0, sig - 1 - math.floor(math.log10(a)))
+    return f"{v:,.{digits}f}"
 
 
 def field_error(page, field: str, *words: str, form: str = "") -> str:

@@ -28,12 +28,11 @@ No JavaScript errors anywhere (the provoked 422 excepted).
 from __future__ import annotations
 
 import json
-import math
 
 import httpx
 import pytest
 
-from .conftest import assert_no_job_sent, assert_no_js_errors, field_error, fill_form, job_count, refused_at
+from .conftest import fmt, assert_no_job_sent, assert_no_js_errors, field_error, fill_form, job_count, refused_at
 
 pytestmark = pytest.mark.browser
 
@@ -44,15 +43,6 @@ ALLOW_422 = ("status of 422",)
 def box_barge(base_url: str) -> dict:
     hulls = httpx.get(f"{base_url}/api/v1/hulls", timeout=30).json()["hulls"]
     return next(h for h in hulls if h["source"] == "library:demo" and h["name"].startswith("Box barge"))
-
-
-def fmt(v: float, sig: int = 4) -> str:
-    """The page's number format (ui.js fmt): `sig` significant digits, thousands grouped."""
-    a = abs(v)
-    if a >= 10**sig:
-        return f"{round(v):,}"
-    digits = max(0, sig - 1 - math.floor(math.log10(a)))
-    return f"{v:,.{digits}f}"
 
 
 def open_gz(page, hull: dict) -> None:

@@ -41,7 +41,7 @@ import math
 import httpx
 import pytest
 
-from .conftest import assert_no_js_errors, field_error, fill_form, job_count, open_from_hull_page
+from .conftest import fmt, assert_no_js_errors, field_error, fill_form, job_count, open_from_hull_page
 
 pytestmark = pytest.mark.browser
 
@@ -53,15 +53,6 @@ NAME = "275 m containership (reconstructed)"
 def demo_hull(base_url: str, name: str) -> dict:
     hulls = httpx.get(f"{base_url}/api/v1/hulls", timeout=30).json()["hulls"]
     return next(h for h in hulls if h["source"] == "library:demo" and h["name"] == name)
-
-
-def fmt(v: float, sig: int = 4) -> str:
-    """The page's number format (ui.js fmt): `sig` significant digits, thousands grouped."""
-    a = abs(v)
-    if a >= 10**sig:
-        return f"{round(v):,}"
-    digits = max(0, sig - 1 - math.floor(math.log10(a)))
-    return f"{v:,.{digits}f}"
 
 
 def plot_data(page, plot_id: str) -> list[dict]:

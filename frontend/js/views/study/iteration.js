@@ -4,6 +4,7 @@ import { h, fmt, DASH, isNum, splitUnit, warningItemsCard } from "../../core/ui.
 import { plotCard, renderPlot, baseLayout, axisTitle, COLORS, toCsv, plotText } from "../../core/plots.js";
 import { arr, MODEL_COLOR, SHADE, quantity, withUnit, unitText, recordColor, residualTitle } from "./common.js";
 import { showParticulars } from "./header.js";
+import { trackCard } from "./track.js";
 
 /** The curve indices of each record ([[0, 1, ...], ...]); one group when the study has one record. */
 function recordGroups(c) {
@@ -298,6 +299,14 @@ export function renderIteration(it, study, extras = {}) {
     shapes: shade.shapes,
     annotations: shade.annotations,
   })));
+
+  // A manoeuvre's plan-view track: the record's x_m, y_m beside the model's run.
+  const track = trackCard(it, study);
+  if (track) {
+    nodes.push(track.card);
+    plots.push(track.plotEl);
+    ready.push(track.ready);
+  }
 
   // The kind's classical analysis: a decay's plots, a manoeuvre's measures.
   if (arr(it.classical).length && arr(it.classical).every((t) => t && t.kind === "manoeuvre")) {
