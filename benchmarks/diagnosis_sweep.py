@@ -15,6 +15,7 @@ effect, or swapping it for a look-alike, leaves the noise-free truth at least th
 worse fitted (:attr:`Outcome.separable`).
 
 Run: .venv/bin/python benchmarks/diagnosis_sweep.py [--controls N] [--hidden N] [--seed S] [--all-drags]
+     [--manoeuvres N]       (--controls 0 --hidden 0 --manoeuvres 6: the manoeuvres alone)
 Nothing is asserted (tests/physics/test_validation_sweep.py holds the targets on a fixed seed).
 """
 
@@ -25,7 +26,7 @@ import time
 import warnings
 from collections import defaultdict
 
-from hullab.workbench.selfcheck import control_cases, hidden_cases, run_case
+from hullab.workbench.selfcheck import control_cases, hidden_cases, manoeuvre_cases, run_case
 
 
 def main() -> None:
@@ -35,13 +36,17 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--all-drags", action="store_true",
                     help="resistance also hides appendage drag and a roughness allowance")
+    ap.add_argument("--manoeuvres", type=int, default=0, metavar="N",
+                    help="also N controls and N hidden-effect cases of the KVLCC2's turning circle and zig-zag "
+                         "(drawn apart: the other cases stay as they were; ~30 s a case)")
     args = ap.parse_args()
     warnings.simplefilter("ignore")
     t0 = time.perf_counter()
     faint = 0
     rows = defaultdict(lambda: {"n": 0, "clean": 0, "found": 0, "offered": 0, "wrong": 0, "confident": 0,
                                 "separable": 0, "sep_found": 0, "sep_wrong": 0, "measured": 0})
-    for case in control_cases(args.controls, args.seed) + hidden_cases(args.hidden, args.seed, all_drags=args.all_drags):
+    cases = control_cases(args.controls, args.seed) + hidden_cases(args.hidden, args.seed, all_drags=args.all_drags)
+    for case in cases + manoeuvre_cases(args.manoeuvres, args.manoeuvres, args.seed):
         o = run_case(case)
         if not o.control and not o.detectable:
             faint += 1

@@ -26,6 +26,7 @@ whose hidden effects leave a misfit the base model cannot absorb of at least the
 
 import warnings
 
+import numpy as np
 import pytest
 
 from hullab.workbench.selfcheck import control_cases, hidden_cases, run_case
@@ -68,3 +69,24 @@ def test_randomised_sweep_meets_the_targets(outcomes):
     assert len(separable) >= 0.6 * len(hidden)
     assert found >= 0.90 * len(separable)
     assert wrong <= 0.05 * len(separable)
+
+
+def test_manoeuvre_cases_are_drawn_apart_with_heading_noise_in_range():
+    """The manoeuvre self-check cases (benchmarks/diagnosis_sweep.py --manoeuvres; each takes ~30 s to
+    follow, too long for this suite): controls first, then one hidden MMG effect each within its
+    range in the manoeuvre that shows it; heading noise 0.05-0.3 deg (noise_relative x the truth's
+    peak heading, to 1e-9); drawing them leaves the other kinds' random cases as they were."""
+    from hullab.workbench import selfcheck
+
+    before = [(c.kind, c.hull, c.hidden, c.seed) for c in selfcheck.hidden_cases(6, seed=3)]
+    cases = selfcheck.manoeuvre_cases(2, 4, seed=3)
+    assert [(c.kind, c.hull, c.hidden, c.seed) for c in selfcheck.hidden_cases(6, seed=3)] == before
+    assert [bool(c.hidden) for c in cases] == [False, False, True, True, True, True]
+    hull = selfcheck._hull("kvlcc2")
+    for c in cases:
+        ranges = dict(selfcheck._MANOEUVRE_HIDDEN[c.conditions["manoeuvre_type"]])
+        for eid, values in c.hidden.items():
+            assert all(ranges[eid][p][0] <= v <= ranges[eid][p][1] for p, v in values.items())
+        peak = float(np.max(np.abs(selfcheck.synthesize(hull, "manoeuvre", c.synth_conditions, c.hidden,
+                                                         noise_relative=0.0).y)))
+        assert 0.05 - 1e-9 <= c.noise_relative * peak <= 0.3 + 1e-9

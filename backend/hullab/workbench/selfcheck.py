@@ -97,7 +97,7 @@ class Outcome:
 def _hull(name: str):
 
     return {"box": library.box_barge, "wigley": library.wigley_demo, "containership": library.containership,
-            "v_hull": lambda: library.v_hull("III"), "tc60": library.tc60}[name]()
+            "v_hull": lambda: library.v_hull("III"), "tc60": library.tc60, "kvlcc2": library.kvlcc2}[name]()
 
 
 _LOADINGS = {
@@ -323,4 +323,43 @@ def hidden_cases(n: int, seed: int = 0, correlations=(0.0, 0.5), all_drags: bool
             hidden[eid] = {p: float(rng.uniform(lo, hi) * scale) for p, (lo, hi) in ranges.items()}
         cases.append(Case(hull, kind, cond, synth_cond, hidden, float(rng.uniform(0.003, 0.02)),
                           float(correlations[len(cases) % len(correlations)]), int(rng.integers(2**31))))
+    return cases
+
+
+#: Manoeuvres, drawn apart from the other kinds (their random cases stay as they were): the
+#: KVLCC2 at 15.5 kn, a 35 deg turning circle or a 10/10 zig-zag, the rudder from the record or
+#: from the rule; hidden: one of the four MMG effects in the manoeuvre that shows it.
+_MANOEUVRES = {
+    "turning": {"loading": {"draft_m": 20.8, "KG_m": 18.76}, "speed_mps": 7.97, "manoeuvre_type": "turning",
+                "rudder_deg": 35},
+    "zigzag": {"loading": {"draft_m": 20.8, "KG_m": 18.76}, "speed_mps": 7.97, "manoeuvre_type": "zigzag",
+               "rudder_deg": 10, "heading_change_deg": 10},
+}
+_MANOEUVRE_HIDDEN = {
+    "turning": [("manoeuvre.yaw_damping", {"n_r_scale": (1.15, 1.4)}),
+                ("manoeuvre.wake_change", {"wake_change_scale": (1.5, 2.5)})],
+    "zigzag": [("manoeuvre.rudder_normal_force", {"f_alpha_scale": (1.15, 1.4)}),
+               ("manoeuvre.rudder_offset", {"delta0_deg": (0.5, 1.5)})],
+}
+#: Heading noise of a gyro or a GNSS compass [deg].
+_HEADING_NOISE_DEG = (0.05, 0.3)
+
+
+def manoeuvre_cases(n_controls: int, n_hidden: int, seed: int = 0, correlations=(0.0, 0.9)) -> list[Case]:
+    """Noise-only controls and cases with one hidden effect of random magnitude on the KVLCC2's
+    turning circle and zig-zag, white and AR(1) heading noise of 0.05-0.3 deg."""
+    rng = np.random.default_rng(seed + 2)
+    hull = _hull("kvlcc2")
+    cases = []
+    for i in range(n_controls + n_hidden):
+        kind_of = ("turning", "zigzag")[i % 2]
+        cond = dict(_MANOEUVRES[kind_of])
+        synth = {**cond, "record_rudder": bool(rng.random() < 0.5)}
+        hidden = {}
+        if i >= n_controls:
+            eid, ranges = _MANOEUVRE_HIDDEN[kind_of][int(rng.integers(len(_MANOEUVRE_HIDDEN[kind_of])))]
+            hidden[eid] = {p: float(rng.uniform(lo, hi)) for p, (lo, hi) in ranges.items()}
+        peak = float(np.max(np.abs(synthesize(hull, "manoeuvre", synth, hidden, noise_relative=0.0).y)))
+        cases.append(Case("kvlcc2", "manoeuvre", cond, synth, hidden, float(rng.uniform(*_HEADING_NOISE_DEG)) / peak,
+                          float(correlations[i % len(correlations)]), int(rng.integers(2**31))))
     return cases
