@@ -43,13 +43,11 @@ def weather_case(hull: Hull, loading: Loading, *, windage_area_m2: float, windag
     phi1 = roll_amplitude_deg(**common, s_table=s_table)["phi1_deg"]
     lo = -heel_step_deg * math.ceil((phi1 + WINDWARD_SPARE_DEG) / heel_step_deg)
     warnings = list(ship.warnings)
-    if heel_deg is None:
-        heel, gz = np.empty(0), np.empty(0)
-        start = heel_max_deg + heel_step_deg
-    else:
-        heel, gz = np.asarray(heel_deg, dtype=float), np.asarray(gz_m, dtype=float)
-        start = float(heel.min()) if heel.size else heel_max_deg + heel_step_deg
-    extra = np.arange(lo, min(start, heel_max_deg + heel_step_deg) - 1e-9, heel_step_deg)
+    heel = np.asarray([] if heel_deg is None else heel_deg, dtype=float)
+    gz = np.asarray([] if gz_m is None else gz_m, dtype=float)
+    # the heels the given curve lacks: to windward of its first, or the whole range without one
+    top = min(float(heel.min()) if heel.size else math.inf, heel_max_deg + heel_step_deg)
+    extra = np.arange(lo, top - 1e-9, heel_step_deg)
     if extra.size:
         curve = gz_curve(hull, loading, extra, trim=trim)
         heel, gz = np.concatenate([extra, heel]), np.concatenate([curve.gz_m, gz])
